@@ -201,7 +201,11 @@ def main():
     fig.suptitle(f"steady region above z0 = {a.z0:g}σ: MD against continuum (e_eff = {e_eff:.3f})")
     fig.tight_layout()
     png = os.path.join(a.outdir, "hydro_vs_md.png")
-    fig.savefig(png, dpi=120)
+    fig.savefig(png, dpi=100)
+    # a palette PNG: line plots need few colours (a third of the bytes, no visible change)
+    from PIL import Image
+    with Image.open(png) as im:
+        im.convert("RGB").quantize(colors=96, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE).save(png, optimize=True)
 
     # Tables.
     h0 = hydro[CLOSURES[0]]

@@ -9,8 +9,12 @@ Conventions (the paper's where it states them, ours otherwise):
 - time averages are plain means over the uniformly spaced phases ft = 0, 0.1, ..., 0.9 (the paper:
   60 phases); ft = 0.25 (also sampled, for EffectiveE) is left out of them;
 - error bars are one standard error (batch means over run.block_cycles cycles, docs/output.md);
-  the error of a mean over phases treats phases as independent (sqrt(sum err^2)/n);
-- f(c_x) is the pooled histogram /vdf/counts normalised to unit area, with Poisson errors.
+  the error of a mean over phases is the mean of the phases' errors, the bound for fully
+  correlated phases: the same grains are seen at every phase of a cycle, and in the nearly
+  collisionless region with nearly the same velocities (treating them as independent would
+  shrink the bars by up to sqrt(number of phases));
+- f(c_x) is the pooled histogram /vdf/counts normalised to unit area. Its error bars are Poisson
+  errors inflated by the correlation the batch means see (see vdf()).
 """
 import os
 import sys
@@ -93,7 +97,7 @@ def time_avg(d, key):
     idx = uniform_phases(d)
     v = d[key][idx]
     m = np.nanmean(v, axis=0)
-    e = np.sqrt(np.nansum(d[key + "_err"][idx] ** 2, axis=0)) / len(idx) if key + "_err" in d else None
+    e = np.nanmean(d[key + "_err"][idx], axis=0) if key + "_err" in d else None  # correlated phases
     return m, e
 
 
@@ -103,17 +107,36 @@ def zrange(d, z0, z1):
 
 def vdf(d, z0, z1, phases=None):
     """f(c_x) pooled over slabs z0 <= z < z1 and the given phase indices (default all).
-    Returns bin centres, f, Poisson error of f, total count."""
-    sel = zrange(d, z0, z1)
-    ph = list(range(len(d["phase"]))) if phases is None else phases
-    n = d["vdf"][ph][:, sel].sum(axis=(0, 1))
+    Returns bin centres, f, standard error of f, total count.
+
+    Counts are not independent samples: a grain is seen at every sampled phase of a cycle and, in
+    the nearly collisionless region, with the same velocity for several cycles. The error is the
+    Poisson error inflated, per slab and phase, by g = (Tx_err / naive error of Tx)^2, where Tx_err
+    is the batch-means error over blocks of cycles and the naive error of the mean of the n pooled
+    c_x samples is Tx sqrt((2 + gamma4) / n); g is at least 1, and the median g of the slab's phases
+    stands in where the batch error is missing. Phases of one slab are added as fully correlated
+    (the errors add), slabs as independent: an upper bound for the phases, which share grains."""
+    sel = np.flatnonzero(zrange(d, z0, z1))
+    ph = list(range(len(d["phase"]))) if phases is None else list(phases)
     edges = d["c_edges"]
     w = np.diff(edges)
+    counts = d["vdf"][ph][:, sel]                      # [phase, slab, c]
+    n = counts.sum(axis=(0, 1))
     tot = n.sum()
     if tot == 0:
         fail(f"{d['case']}: no grains in {z0} <= z < {z1}")
+    nps = counts.sum(axis=2)                           # samples per phase and slab
+    tx, txe, g4 = (d[k][ph][:, sel] for k in ("Tx", "Tx_err", "gamma4"))
+    naive = tx * np.sqrt(np.clip(2.0 + g4, 0.5, None) / np.where(nps > 0, nps, np.nan))
+    g = (txe / naive) ** 2
+    var = np.zeros_like(n, dtype=float)
+    for j in range(len(sel)):
+        gj = g[:, j]
+        fill = np.nanmedian(gj) if np.any(np.isfinite(gj)) else 1.0
+        gj = np.maximum(np.where(np.isfinite(gj), gj, fill), 1.0)
+        var += np.sum(np.sqrt(gj[:, None] * counts[:, j, :]), axis=0) ** 2
     c = 0.5 * (edges[1:] + edges[:-1])
-    return c, n / (tot * w), np.sqrt(n) / (tot * w), tot
+    return c, n / (tot * w), np.sqrt(var) / (tot * w), tot
 
 
 def fmb(c):
@@ -189,9 +212,15 @@ def fit_alpha(x, y, dy, c0, c1):
 
 
 def save(fig, figdir, label):
+    """Writes FIGDIR/LABEL.png as a palette image (line plots need few colours: about a third of
+    the bytes of a full-colour PNG, with no visible change)."""
+    from PIL import Image
     path = os.path.join(figdir, label + ".png")
-    fig.savefig(path, dpi=110)
-    print(f"wrote {path}")
+    fig.savefig(path, dpi=100)
+    with Image.open(path) as im:
+        pal = im.convert("RGB").quantize(colors=96, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    pal.save(path, optimize=True)
+    print(f"wrote {path} ({os.path.getsize(path) // 1024} kB)")
 
 
 def caption_note(d):

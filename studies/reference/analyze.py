@@ -145,6 +145,10 @@ def main(argv):
     axes[2].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(f"{out}/reference_profiles.png", dpi=100)
+    # a palette PNG: line plots need few colours (a third of the bytes, no visible change)
+    from PIL import Image
+    with Image.open(f"{out}/reference_profiles.png") as im:
+        im.convert("RGB").quantize(colors=96, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE).save(f"{out}/reference_profiles.png", optimize=True)
     return 0
 
 

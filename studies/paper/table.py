@@ -1,0 +1,175 @@
+#!/usr/bin/python3
+"""The paper's numbers (PHYSICS.md section 6) beside ours, computed from a results folder of
+studies/paper/run.sh, as a markdown table for docs/validation.md.
+Usage: table.py [OUTDIR] [> table.md]   (default OUTDIR: studies/paper/out)
+
+Every row is computed here from the HDF5 outputs; definitions (the paper gives none for most):
+- z_s: common.steady_height (phase-to-phase spread of nu and T below 10% or within 3 combined
+  standard errors, over the uniform phases);
+- shares: sums of the time-averaged nu over slabs above a height / over all slabs;
+- T_z > T_x: share of steady slabs where the time averages differ by more than 2 s.e.;
+- gamma3: inverse-variance mean over the steady slabs of the time-averaged gamma3 (phases
+  correlated, slabs independent), with chi^2/dof of gamma3/s.e. over those slabs (how far the
+  error bars can be trusted);
+- gamma4 time invariant above: the lowest height above which, up to the top of the range of
+  steady_height, the phase-to-phase spread of gamma4 is within 3 combined standard errors;
+- lambda = sqrt(pi)/(12 sqrt(2) nu_avg) (the paper's formula), l_nu from 10-sigma exponential
+  pieces (plot_mfpKn.py), Kn = lambda/l_nu;
+- steady-region gamma4: time average over z_s to z_s + 20 sigma (plot_kurtosis_Vmax.py);
+- alpha: stretched-exponential slopes of plot_lnlnYF.py / plot_lnlnNF.py (same windows);
+- E_rot/E_tr: mean of the /energy series over its second half (the sampled cycles).
+Error bars: one standard error (batch means over run.block_cycles cycles, docs/output.md)."""
+import os
+import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ in the study folder
+import h5py  # noqa: E402
+import numpy as np  # noqa: E402
+
+import common as C  # noqa: E402
+from plot_mfpKn import piece_fit  # noqa: E402
+
+YF_WINDOWS = [(30, 45), (40, 55), (45, 60)]   # as plot_lnlnYF.py
+NF_WINDOWS = [None, None, None]               # as plot_lnlnNF.py: z_s to z_s + 20
+
+
+def pm(v, e, f="{:.2f}"):
+    return (f + " ± " + f).format(v, e)
+
+
+def energy_ratio(out, case):
+    with h5py.File(os.path.join(out, case + ".h5"), "r") as f:
+        k, r = f["/energy/kinetic"][()], f["/energy/rotational"][()]
+    h = len(k) // 2
+    x = r[h:] / k[h:]
+    b = np.array([s.mean() for s in np.array_split(x, 8)])
+    return x.mean(), b.std(ddof=1) / np.sqrt(len(b))
+
+
+def gamma4_invariant_from(d, top, nsig=3.0):
+    idx = C.uniform_phases(d)
+    g, ge, z = d["gamma4"][idx], d["gamma4_err"][idx], d["z"]
+    ktop = int(np.argmin(np.abs(z - (top - 0.5 * d["dz"]))))
+    ok = []
+    for k in range(ktop + 1):
+        col, err = g[:, k], ge[:, k]
+        fin = np.all(np.isfinite(col)) and np.all(np.isfinite(err))
+        ok.append(bool(fin and col.max() - col.min() < nsig * np.sqrt(2) * err.max()))
+    ks = ktop
+    while ks > 0 and ok[ks - 1]:
+        ks -= 1
+    return z[ks] - 0.5 * d["dz"]
+
+
+def steady_gamma4(d):
+    zs, _ = C.steady_height(d)
+    g, ge = C.time_avg(d, "gamma4")
+    return C.mean_with_err(g[C.zrange(d, zs, zs + 20)], ge[C.zrange(d, zs, zs + 20)])
+
+
+def alphas(out, cases, windows):
+    res = []
+    for (case, _), win in zip(cases, windows):
+        d = C.load(out, case)
+        if win is None:
+            zs, _ = C.steady_height(d)
+            win = (zs, zs + 20)
+        x, y, dy, _ = C.lnln(d, *win)
+        res.append((C.fit_alpha(x, y, dy, 0.3, 1.0)[:2], C.fit_alpha(x, y, dy, 1.5, 3.5)[:2]))
+    return res
+
+
+def main(argv):
+    out = argv[1] if len(argv) > 1 else os.path.join(C.HERE, "out")
+    d = C.load(out, "ref")
+    z, dz = d["z"], d["dz"]
+    idx = C.uniform_phases(d)
+    zs, top = C.steady_height(d)
+    nu, nue = C.time_avg(d, "nu")
+    nu0 = np.nan_to_num(nu)
+    share = lambda h: 100 * nu0[z > h].sum() / nu0.sum()  # noqa: E731
+    steady = C.zrange(d, zs, top)
+    tz, tze = C.time_avg(d, "Tz")
+    tx, txe = C.time_avg(d, "Tx")
+    ok = steady & np.isfinite(tz) & np.isfinite(tx)
+    above = np.mean((tz[ok] - tx[ok]) > 2 * np.hypot(tze[ok], txe[ok]))
+    nc = d["ncoll"]
+    # lowest height from which N_coll < 1 in every slab up to the top of the steady range
+    k = int(np.argmin(np.abs(z - (top - 0.5 * dz))))
+    while k > 0 and nc[k - 1] < 1:
+        k -= 1
+    lowest_nc = z[k] - 0.5 * dz
+    g3, g3e = C.time_avg(d, "gamma3")
+    m = steady & np.isfinite(g3) & np.isfinite(g3e) & (g3e > 0)
+    w = 1 / g3e[m] ** 2
+    g3m, g3s = np.sum(w * g3[m]) / w.sum(), 1 / np.sqrt(w.sum())
+    chi = np.mean((g3[m] / g3e[m]) ** 2)
+    sel = C.zrange(d, 40, 100)
+    lam = np.sqrt(np.pi) / (12 * np.sqrt(2) * nu[sel])
+    pieces = [piece_fit(z[C.zrange(d, a, a + 10)], nu[C.zrange(d, a, a + 10)], nue[C.zrange(d, a, a + 10)])
+              for a in range(40, 100, 10)]
+    ls = [p[0] for p in pieces if np.isfinite(p[0]) and p[0] > 0]
+    kn = [lam[(z[sel] >= a) & (z[sel] < a + 10)] / p[0] for a, p in zip(range(40, 100, 10), pieces)
+          if np.isfinite(p[0]) and p[0] > 0]
+    kn = np.concatenate(kn) if kn else np.array([np.nan])
+    g4, g4e = C.time_avg(d, "gamma4")
+    g4_at = {h: (g4[np.argmin(np.abs(z - h - 0.5))], g4e[np.argmin(np.abs(z - h - 0.5))]) for h in (40, 60, 80, 100)}
+    g4inv = gamma4_invariant_from(d, top)
+    # T_x levelling off: slopes of the time-averaged T_x over 60-100 and 120-160 sigma
+    slopes = []
+    for a, b in ((60, 100), (120, 160)):
+        mm = C.zrange(d, a, b) & np.isfinite(tx) & np.isfinite(txe) & (txe > 0) & (txe < 0.1 * tx)
+        if mm.sum() >= 5:
+            p, cov = np.polyfit(z[mm], tx[mm], 1, w=1 / txe[mm], cov="unscaled")
+            slopes.append((p[0], np.sqrt(cov[0, 0])))
+        else:
+            slopes.append((np.nan, np.nan))
+    vs = [(v, *steady_gamma4(C.load(out, c))) for c, v in C.V_SWEEP]
+    g055 = [g for v, g, _ in vs if v == 0.55][0]
+    dev = max(abs(g / g055 - 1) for _, g, _ in vs)
+    yf = alphas(out, C.E_SWEEP, YF_WINDOWS)
+    nf = alphas(out, C.NF_SWEEP, NF_WINDOWS)
+    dnf = C.load(out, "e0.90_mu0_V0.55")
+    zs_nf, _ = C.steady_height(dnf)
+    g_e07 = steady_gamma4(C.load(out, "e0.70_mu0_V0.55"))
+    g_e09 = steady_gamma4(C.load(out, "e0.90_mu0.5_V0.55"))
+    rot = energy_ratio(out, "ref")
+    rot_nf = energy_ratio(out, "e0.90_mu0.1_V0.55")
+
+    s = d["scene"]
+    rows = [
+        ("fields time-invariant above z ≈ 35σ", f"z_s = {zs:.0f}σ"),
+        ("about 20% of the grains in the steady region", f"{share(35):.1f}% above 35σ; {share(zs):.1f}% above z_s"),
+        ("T_z > T_x in the steady region", f"in {100 * above:.0f}% of its slabs (by > 2 s.e.)"),
+        ("N_coll < 1 per grain per cycle above 35σ", f"below 1 above {lowest_nc:.0f}σ; max above 35σ {np.nanmax(nc[z > 35]):.2f}"),
+        ("|γ3| < 0.01", f"{g3m:+.4f} ± {g3s:.4f} (χ²/dof of γ3/s.e. = {chi:.2f})"),
+        ("γ4 time-invariant above z ≈ 42σ", f"above {g4inv:.0f}σ (spread within 3 s.e.)"),
+        ("λ from 5σ to 280σ for 40 < z < 100", f"{np.nanmin(lam):.0f}σ to {np.nanmax(lam):.0f}σ"),
+        ("l_ν from 12σ to 15σ for 40 < z < 100", f"{min(ls):.1f}σ to {max(ls):.1f}σ (10σ pieces)" if ls else "no fit"),
+        ("Kn from 0.5 to 20", f"{np.nanmin(kn):.1f} to {np.nanmax(kn):.1f}"),
+        ("γ4 nearly independent of height in the steady region",
+         ", ".join(f"{pm(*g4_at[h])} at {h}σ" for h in (40, 60, 80, 100))),
+        ("T_x levels off above 120σ", "slabs with T_x known to 10%: dT_x/dz = " + pm(*slopes[0], "{:.3f}") + " over 60–100σ, "
+         + pm(*slopes[1], "{:.3f}") + " over 120–160σ"),
+        ("γ4 (steady region) within 10% over 0.35 < V_max < 0.75 m/s",
+         ", ".join(f"{pm(g, e)} at {v}" for v, g, e in vs) + f" (largest deviation from 0.55: {100 * dev:.0f}%)"),
+        ("α ≈ 1.9 at small c (e sweep)", ", ".join(pm(*a[0]) for a in yf)),
+        ("tails α = 1.2, 1.4, 1.6 for e = 0.95, 0.9, 0.85", ", ".join(pm(*a[1]) for a in yf)),
+        ("frictionless: α = 2.0 at small c", ", ".join(pm(*a[0]) for a in nf)),
+        ("frictionless tails α = 1.65, 1.85, 1.9", ", ".join(pm(*a[1]) for a in nf)),
+        ("frictionless: steady region above 100σ", f"z_s = {zs_nf:.0f}σ (e = 0.9, V_max = 0.55)"),
+        ("frictionless e = 0.7: γ4 ≈ 0.5 in the steady region, like frictional e = 0.9",
+         f"{pm(*g_e07)} against {pm(*g_e09)} (z_s to z_s + 20σ)"),
+        ("rotational kinetic energy two orders of magnitude below the translational",
+         f"E_rot/E_tr = {pm(*rot, '{:.3f}')} (μ = 0.5); {pm(*rot_nf, '{:.3f}')} at μ = 0.1"),
+    ]
+    print(f"Results: {out} (width {s['box']['width']:g}σ, N = {s['grains']['count']}, "
+          f"{s['run']['transient_cycles']} + {s['run']['sample_cycles']} cycles)\n")
+    print("| the paper says | shaker |\n| --- | --- |")
+    for a, b in rows:
+        print(f"| {a} | {b} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

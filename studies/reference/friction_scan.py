@@ -1,0 +1,106 @@
+#!/usr/bin/python3
+"""Table and figure of the friction scan (friction_scan.sh): for each mu, the share of grains above
+35 sigma, nu and the mean free path at 40 sigma, the ratio of rotational to translational kinetic
+energy, and gamma4 at 40 and 60 sigma, beside the paper's numbers for mu = 0.5.
+Usage: friction_scan.py OUTDIR -> OUTDIR/friction_scan.md, OUTDIR/friction_scan.png
+
+Definitions and error bars (one standard error):
+- share above 35 sigma: sum of the phase-averaged nu over slabs z > 35 sigma / the sum over all
+  slabs; error from the per-slab batch errors (slabs and phases treated as independent);
+- nu(40), gamma4(40), gamma4(60): phase averages in the slab centred at 40.5 (60.5) sigma, with
+  the batch errors combined over phases as independent;
+- lambda = sqrt(pi) / (12 sqrt(2) nu) (the paper's formula);
+- E_rot / E_tr: means of the /energy series over the sampled cycles (the series covers the whole
+  run; its second half is used), with the standard error of 8 block means.
+"""
+import glob
+import os
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def row(path):
+    with h5py.File(path, "r") as f:
+        p = {k: f["/profiles/" + k][()] for k in ("z", "nu", "nu_err", "gamma4", "gamma4_err")}
+        kin, rot = f["/energy/kinetic"][()], f["/energy/rotational"][()]
+        import tomllib
+        toml = f["/scene"].attrs["toml"]
+        scene = tomllib.loads(toml.decode() if isinstance(toml, bytes) else toml)
+    z, nu, ne = p["z"], np.nan_to_num(p["nu"]), np.nan_to_num(p["nu_err"])
+    npz = nu.shape[0]
+    m, me = nu.mean(0), np.sqrt((ne ** 2).sum(0)) / npz
+    up = z > 35.0
+    share = m[up].sum() / m.sum()
+    share_e = share * np.sqrt((me[up] ** 2).sum() / m[up].sum() ** 2 + (me ** 2).sum() / m.sum() ** 2)
+
+    def at(key, h):
+        k = int(np.argmin(np.abs(z - h)))
+        v, e = p[key][:, k], p[key + "_err"][:, k]
+        return np.nanmean(v), np.sqrt(np.nansum(e ** 2)) / np.isfinite(v).sum()
+
+    n40, n40e = m[int(np.argmin(np.abs(z - 40.5)))], me[int(np.argmin(np.abs(z - 40.5)))]
+    half = len(kin) // 2
+    r = rot[half:] / kin[half:]
+    blocks = np.array([b.mean() for b in np.array_split(r, 8)])
+    return dict(mu=scene["grains"]["friction"], share=share, share_e=share_e, nu40=n40, nu40_e=n40e,
+                lam40=np.sqrt(np.pi) / (12 * np.sqrt(2) * n40), rot=r.mean(),
+                rot_e=blocks.std(ddof=1) / np.sqrt(len(blocks)),
+                g40=at("gamma4", 40.5), g60=at("gamma4", 60.5))
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "out", "friction")
+    files = sorted(glob.glob(os.path.join(out, "mu_*.h5")))
+    if not files:
+        print(f"friction_scan.py: no mu_*.h5 in {out} (run friction_scan.sh)", file=sys.stderr)
+        sys.exit(2)
+    rows = sorted((row(f) for f in files), key=lambda r: r["mu"])
+    lines = ["| μ | grains above 35σ | ν(40σ) | λ(40σ)/σ | E_rot/E_tr | γ4(40σ) | γ4(60σ) |",
+             "| --- | --- | --- | --- | --- | --- | --- |",
+             "| paper (μ = 0.5) | about 20% | ≈ 0.021 (from λ) | 5 | two orders of magnitude below 1 | "
+             "height independent | height independent |"]
+    for r in rows:
+        lines.append(f"| {r['mu']:g} | {100 * r['share']:.1f} ± {100 * r['share_e']:.2f}% | "
+                     f"{r['nu40']:.4f} ± {r['nu40_e']:.4f} | {r['lam40']:.1f} | "
+                     f"{r['rot']:.3f} ± {r['rot_e']:.3f} | {r['g40'][0]:.2f} ± {r['g40'][1]:.2f} | "
+                     f"{r['g60'][0]:.2f} ± {r['g60'][1]:.2f} |")
+    md = os.path.join(out, "friction_scan.md")
+    with open(md, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    mu = np.array([r["mu"] for r in rows])
+    x = np.where(mu > 0, mu, 0.01)  # mu = 0 drawn at the left edge of the log axis
+    fig, ax = plt.subplots(1, 3, figsize=(11, 3.4))
+    ax[0].errorbar(x, [100 * r["share"] for r in rows], [100 * r["share_e"] for r in rows], fmt="o-")
+    ax[0].axhline(20, color="gray", ls="--", label="paper, μ = 0.5")
+    ax[0].set_ylabel("grains above 35σ (%)")
+    ax[1].errorbar(x, [r["rot"] for r in rows], [r["rot_e"] for r in rows], fmt="o-")
+    ax[1].axhline(0.01, color="gray", ls="--", label="paper: ~0.01")
+    ax[1].set_ylabel("E_rot / E_tr")
+    for key, lab in (("g40", "z = 40σ"), ("g60", "z = 60σ")):
+        ax[2].errorbar(x, [r[key][0] for r in rows], [r[key][1] for r in rows], fmt="o-", label=lab)
+    ax[2].set_ylabel("γ4 (phase average)")
+    for a in ax:
+        a.set_xscale("log")
+        a.set_xlabel("μ (μ = 0 at the left edge)")
+        a.axvline(0.5, color="C3", lw=0.8, ls=":")
+        a.legend(fontsize=8)
+    fig.suptitle("Reference case (e = 0.9, β0 = 0.35, A = 3σ, f = 169 Hz, width 50σ) against μ", fontsize=10)
+    fig.tight_layout()
+    png = os.path.join(out, "friction_scan.png")
+    fig.savefig(png, dpi=90)
+    # a palette PNG: line plots need few colours (a third of the bytes, no visible change)
+    from PIL import Image
+    with Image.open(png) as im:
+        im.convert("RGB").quantize(colors=96, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE).save(png, optimize=True)
+    print(f"wrote {md}, {png}")
+
+
+if __name__ == "__main__":
+    main()
