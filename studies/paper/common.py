@@ -143,10 +143,14 @@ def fmb(c):
     return np.exp(-c ** 2) / np.sqrt(np.pi)
 
 
-def steady_height(d, spread_limit=0.10, nsig=3.0):
-    """Lowest height above which nu and T are time invariant over the uniform phases (phase-to-phase
-    spread below spread_limit of the mean or within nsig combined standard errors), up to the top
-    of the range where T is measured to 25% at every phase (as studies/reference/analyze.py)."""
+def steady_height(d, spread_limit=0.10, nsig=3.0, window=10):
+    """The steady region (z_s, top). A slab is steady when, over the uniform phases, the
+    phase-to-phase spread (max - min) of nu and of T is below spread_limit of the mean or within
+    nsig combined standard errors. top is the highest slab below which T is measured to 25% (one
+    s.e.) at every phase, as in studies/reference/analyze.py; z_s is the lowest height above the
+    density peak from which `window` consecutive slabs are steady (the oscillation decays with
+    height; an isolated noisy slab high up, where few grains are, does not move z_s, which with
+    analyze.py's "every slab up to the top" rule it does at full width)."""
     idx = uniform_phases(d)
     z, nu, T = d["z"], d["nu"][idx], d["T"][idx]
     good = np.all(np.isfinite(d["T_err"][idx]) & (d["T_err"][idx] < 0.25 * np.abs(T)), axis=0)
@@ -154,7 +158,7 @@ def steady_height(d, spread_limit=0.10, nsig=3.0):
     bad = np.where(~good[peak:])[0]
     top = peak + (bad[0] - 1 if len(bad) else len(good) - 1 - peak)
     ok = np.zeros(len(z), bool)
-    for k in range(top + 1):
+    for k in range(peak, top + 1):
         g = True
         for f, fe in ((nu, d["nu_err"][idx]), (T, d["T_err"][idx])):
             col, err = f[:, k], fe[:, k]
@@ -165,10 +169,11 @@ def steady_height(d, spread_limit=0.10, nsig=3.0):
             if not (spread < spread_limit * abs(col.mean()) or spread < nsig * np.sqrt(2) * np.nanmax(err)):
                 g = False
         ok[k] = g
-    ks = top
-    while ks > 0 and ok[ks - 1]:
-        ks -= 1
-    return z[ks] - 0.5 * d["dz"], z[top] + 0.5 * d["dz"]
+    w = min(window, top - peak + 1)
+    for k in range(peak, top - w + 2):
+        if ok[k:k + w].all():
+            return z[k] - 0.5 * d["dz"], z[top] + 0.5 * d["dz"]
+    return z[top] + 0.5 * d["dz"], z[top] + 0.5 * d["dz"]  # none: an empty steady region
 
 
 def mean_with_err(y, e):

@@ -4,14 +4,13 @@
 energy, and gamma4 at 40 and 60 sigma, beside the paper's numbers for mu = 0.5.
 Usage: friction_scan.py OUTDIR -> OUTDIR/friction_scan.md, OUTDIR/friction_scan.png
 
-Definitions and error bars (one standard error):
+Definitions (error bars: one standard error of the mean over the independent replicas, seeds
+1-3, of each mu: their scatter, which includes every correlation within a run):
 - share above 35 sigma: sum of the phase-averaged nu over slabs z > 35 sigma / the sum over all
-  slabs; error from the per-slab batch errors (slabs and phases treated as independent);
-- nu(40), gamma4(40), gamma4(60): phase averages in the slab centred at 40.5 (60.5) sigma, with
-  the batch errors combined over phases as independent;
-- lambda = sqrt(pi) / (12 sqrt(2) nu) (the paper's formula);
-- E_rot / E_tr: means of the /energy series over the sampled cycles (the series covers the whole
-  run; its second half is used), with the standard error of 8 block means.
+  slabs;
+- nu(40), gamma4(40), gamma4(60): phase averages in the slab centred at 40.5 (60.5) sigma;
+- lambda = sqrt(pi) / (12 sqrt(2) nu) (the paper's formula), from the mean nu(40);
+- E_rot / E_tr: mean of the /energy series over its second half (the sampled cycles).
 """
 import glob
 import os
@@ -32,44 +31,47 @@ def row(path):
         import tomllib
         toml = f["/scene"].attrs["toml"]
         scene = tomllib.loads(toml.decode() if isinstance(toml, bytes) else toml)
-    z, nu, ne = p["z"], np.nan_to_num(p["nu"]), np.nan_to_num(p["nu_err"])
-    npz = nu.shape[0]
-    m, me = nu.mean(0), np.sqrt((ne ** 2).sum(0)) / npz
-    up = z > 35.0
-    share = m[up].sum() / m.sum()
-    share_e = share * np.sqrt((me[up] ** 2).sum() / m[up].sum() ** 2 + (me ** 2).sum() / m.sum() ** 2)
-
-    def at(key, h):
-        k = int(np.argmin(np.abs(z - h)))
-        v, e = p[key][:, k], p[key + "_err"][:, k]
-        return np.nanmean(v), np.sqrt(np.nansum(e ** 2)) / np.isfinite(v).sum()
-
-    n40, n40e = m[int(np.argmin(np.abs(z - 40.5)))], me[int(np.argmin(np.abs(z - 40.5)))]
+    z, nu = p["z"], np.nan_to_num(p["nu"])
+    m = nu.mean(0)
+    at = lambda a, h: np.nanmean(a[:, int(np.argmin(np.abs(z - h)))])  # noqa: E731
     half = len(kin) // 2
-    r = rot[half:] / kin[half:]
-    blocks = np.array([b.mean() for b in np.array_split(r, 8)])
-    return dict(mu=scene["grains"]["friction"], share=share, share_e=share_e, nu40=n40, nu40_e=n40e,
-                lam40=np.sqrt(np.pi) / (12 * np.sqrt(2) * n40), rot=r.mean(),
-                rot_e=blocks.std(ddof=1) / np.sqrt(len(blocks)),
-                g40=at("gamma4", 40.5), g60=at("gamma4", 60.5))
+    return dict(mu=scene["grains"]["friction"], share=m[z > 35.0].sum() / m.sum(),
+                nu40=m[int(np.argmin(np.abs(z - 40.5)))], rot=np.mean(rot[half:] / kin[half:]),
+                g40=at(p["gamma4"], 40.5), g60=at(p["gamma4"], 60.5))
+
+
+def combine(rs):
+    """Mean and standard error over replicas of every quantity."""
+    out = {"mu": rs[0]["mu"], "n": len(rs)}
+    for k in ("share", "nu40", "rot", "g40", "g60"):
+        v = np.array([r[k] for r in rs])
+        out[k] = (v.mean(), v.std(ddof=1) / np.sqrt(len(v)) if len(v) > 1 else np.nan)
+    out["lam40"] = np.sqrt(np.pi) / (12 * np.sqrt(2) * out["nu40"][0])
+    return out
 
 
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "out", "friction")
-    files = sorted(glob.glob(os.path.join(out, "mu_*.h5")))
+    files = sorted(glob.glob(os.path.join(out, "mu_*_seed*.h5")))
     if not files:
-        print(f"friction_scan.py: no mu_*.h5 in {out} (run friction_scan.sh)", file=sys.stderr)
+        print(f"friction_scan.py: no mu_*_seed*.h5 in {out} (run friction_scan.sh)", file=sys.stderr)
         sys.exit(2)
-    rows = sorted((row(f) for f in files), key=lambda r: r["mu"])
+    by_mu = {}
+    for f in files:
+        r = row(f)
+        by_mu.setdefault(r["mu"], []).append(r)
+    rows = [combine(by_mu[mu]) for mu in sorted(by_mu)]
     lines = ["| μ | grains above 35σ | ν(40σ) | λ(40σ)/σ | E_rot/E_tr | γ4(40σ) | γ4(60σ) |",
              "| --- | --- | --- | --- | --- | --- | --- |",
              "| paper (μ = 0.5) | about 20% | ≈ 0.021 (from λ) | 5 | two orders of magnitude below 1 | "
              "height independent | height independent |"]
     for r in rows:
-        lines.append(f"| {r['mu']:g} | {100 * r['share']:.1f} ± {100 * r['share_e']:.2f}% | "
-                     f"{r['nu40']:.4f} ± {r['nu40_e']:.4f} | {r['lam40']:.1f} | "
-                     f"{r['rot']:.3f} ± {r['rot_e']:.3f} | {r['g40'][0]:.2f} ± {r['g40'][1]:.2f} | "
+        lines.append(f"| {r['mu']:g} | {100 * r['share'][0]:.1f} ± {100 * r['share'][1]:.1f}% | "
+                     f"{r['nu40'][0]:.4f} ± {r['nu40'][1]:.4f} | {r['lam40']:.1f} | "
+                     f"{r['rot'][0]:.3f} ± {r['rot'][1]:.3f} | {r['g40'][0]:.2f} ± {r['g40'][1]:.2f} | "
                      f"{r['g60'][0]:.2f} ± {r['g60'][1]:.2f} |")
+    lines.append(f"\n{rows[0]['n']} replicas per μ (width 50σ, N = 8333, 50 + 40 cycles); "
+                 "± is the standard error of their mean.")
     md = os.path.join(out, "friction_scan.md")
     with open(md, "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -77,10 +79,10 @@ def main():
     mu = np.array([r["mu"] for r in rows])
     x = np.where(mu > 0, mu, 0.01)  # mu = 0 drawn at the left edge of the log axis
     fig, ax = plt.subplots(1, 3, figsize=(11, 3.4))
-    ax[0].errorbar(x, [100 * r["share"] for r in rows], [100 * r["share_e"] for r in rows], fmt="o-")
+    ax[0].errorbar(x, [100 * r["share"][0] for r in rows], [100 * r["share"][1] for r in rows], fmt="o-")
     ax[0].axhline(20, color="gray", ls="--", label="paper, μ = 0.5")
     ax[0].set_ylabel("grains above 35σ (%)")
-    ax[1].errorbar(x, [r["rot"] for r in rows], [r["rot_e"] for r in rows], fmt="o-")
+    ax[1].errorbar(x, [r["rot"][0] for r in rows], [r["rot"][1] for r in rows], fmt="o-")
     ax[1].axhline(0.01, color="gray", ls="--", label="paper: ~0.01")
     ax[1].set_ylabel("E_rot / E_tr")
     for key, lab in (("g40", "z = 40σ"), ("g60", "z = 60σ")):
