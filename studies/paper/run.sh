@@ -11,7 +11,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-shaker="$root/build/shaker"
+shaker="${SHAKER:-$root/build/shaker}"  # SHAKER overrides (tests)
 full=0 jobs=2 plots=1 out="" figs=""
 sets=()
 while [ $# -gt 0 ]; do

@@ -3,3 +3,9 @@ add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
 set_tests_properties(cli_end_to_end PROPERTIES LABELS unit TIMEOUT 300)
+
+# The paper studies end to end on short runs (python scripts included).
+add_test(NAME studies_smoke
+  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/studies_smoke.sh)
+set_tests_properties(studies_smoke PROPERTIES LABELS unit TIMEOUT 600)

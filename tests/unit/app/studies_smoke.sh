@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Smoke test of studies/paper: every case for a few cycles, every figure script, the table and the
+# size-effect comparison, end to end on real (short) runs. Checks that each figure is written,
+# that the table has a row per statement, that a run compared with itself shows no difference,
+# and that a missing result is an exit-2 error naming the file.
+set -uo pipefail
+: "${SHAKER:?}" "${SRC:?}"
+py=/usr/bin/python3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fails=$((fails + 1)); fi; }
+
+SHAKER="$SHAKER" bash "$SRC/studies/paper/run.sh" --jobs 2 --out "$tmp/out" --figs "$tmp/figs" \
+  --set run.transient_cycles=2 --set run.sample_cycles=4 --set run.block_cycles=2 >"$tmp/run.log" 2>&1
+check "run.sh exits 0" "[ $? -eq 0 ]"
+n_scenes=$(ls "$SRC"/studies/paper/scenes/*.toml | wc -l)
+check "one result per scene ($n_scenes)" "[ \$(ls \"$tmp\"/out/*.h5 | grep -vc checkpoint) -eq $n_scenes ]"
+for s in "$SRC"/studies/paper/plot_*.py; do
+  label=$(basename "$s" .py); label=${label#plot_}
+  check "figure $label.png written" "[ -s \"$tmp/figs/$label.png\" ]"
+done
+$py "$SRC/studies/paper/table.py" "$tmp/out" >"$tmp/table.md" 2>"$tmp/table.err"
+check "table.py exits 0" "[ $? -eq 0 ]"
+check "table has 19 statements (+ 2 header lines)" "[ \$(grep -c '^| ' \"$tmp/table.md\") -eq 21 ]"
+$py "$SRC/studies/paper/size_effect.py" "$tmp/out" "$tmp/out" "$tmp/figs" >"$tmp/size.md" 2>"$tmp/size.err"
+check "size_effect.py exits 0" "[ $? -eq 0 ]"
+check "a run against itself: zero difference, chi2 = 0" \
+  "! grep '^| e\|^| ref' \"$tmp/size.md\" | grep -v '+0.0%, 0.0, 0.0' | grep -q ."
+check "size_effect.png written" "[ -s \"$tmp/figs/size_effect.png\" ]"
+$py "$SRC/studies/paper/plot_FF.py" "$tmp/nowhere" "$tmp/figs" 2>"$tmp/missing.err"
+check "missing result: exit 2" "[ $? -eq 2 ]"
+check "missing result: message names the file" "grep -q 'nowhere/ref.h5' \"$tmp/missing.err\""
+if [ $fails -ne 0 ]; then
+  echo "--- run.log"; tail -20 "$tmp/run.log"; echo "--- table.err"; cat "$tmp/table.err"; echo "--- size"; cat "$tmp/size.md" "$tmp/size.err"
+fi
+echo "$fails failure(s)"
+[ $fails -eq 0 ]
