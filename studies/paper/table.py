@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The paper's numbers (PHYSICS.md section 6) beside ours, computed from a results folder of
 studies/paper/run.sh, as a markdown table for docs/validation.md.
-Usage: table.py [OUTDIR] [> table.md]   (default OUTDIR: studies/paper/out)
+Usage: table.py [OUTDIR ...] [> table.md]   (default OUTDIR: studies/paper/out); one column of
+ours per OUTDIR (e.g. out_w200 out: the paper's width beside the reduced one)
 
 Every row is computed here from the HDF5 outputs; definitions (the paper gives none for most):
 - z_s: common.steady_height (phase-to-phase spread of nu and T below 10% or within 3 combined
@@ -79,8 +80,8 @@ def alphas(out, cases, windows):
     return res
 
 
-def main(argv):
-    out = argv[1] if len(argv) > 1 else os.path.join(C.HERE, "out")
+def rows_for(out):
+    """(statement, our value) for every row, from the results in `out`, and a column title."""
     d = C.load(out, "ref")
     z, dz = d["z"], d["dz"]
     idx = C.uniform_phases(d)
@@ -136,7 +137,6 @@ def main(argv):
     rot = energy_ratio(out, "ref")
     rot_nf = energy_ratio(out, "e0.90_mu0.1_V0.55")
 
-    s = d["scene"]
     rows = [
         ("fields time-invariant above z ≈ 35σ", f"z_s = {zs:.0f}σ"),
         ("about 20% of the grains in the steady region", f"{share(35):.1f}% above 35σ; {share(zs):.1f}% above z_s"),
@@ -163,11 +163,20 @@ def main(argv):
         ("rotational kinetic energy two orders of magnitude below the translational",
          f"E_rot/E_tr = {pm(*rot, '{:.3f}')} (μ = 0.5); {pm(*rot_nf, '{:.3f}')} at μ = 0.1"),
     ]
-    print(f"Results: {out} (width {s['box']['width']:g}σ, N = {s['grains']['count']}, "
-          f"{s['run']['transient_cycles']} + {s['run']['sample_cycles']} cycles)\n")
-    print("| the paper says | shaker |\n| --- | --- |")
-    for a, b in rows:
-        print(f"| {a} | {b} |")
+    s = d["scene"]
+    title = f"shaker, width {s['box']['width']:g}σ (N = {s['grains']['count']})"
+    return rows, title
+
+
+def main(argv):
+    outs = argv[1:] or [os.path.join(C.HERE, "out")]
+    cols = [rows_for(o) for o in outs]
+    print("| the paper says | " + " | ".join(t for _, t in cols) + " |")
+    print("| --- | " + " | ".join("---" for _ in cols) + " |")
+    for k, (statement, _) in enumerate(cols[0][0]):
+        print(f"| {statement} | " + " | ".join(c[0][k][1] for c in cols) + " |")
+    print("\nResults: " + ", ".join(f"{o} ({t})" for o, (_, t) in zip(outs, cols)) + "; made by "
+          "studies/paper/run.sh (50 transient + 40 sampled cycles); computed by studies/paper/table.py.")
     return 0
 
 
