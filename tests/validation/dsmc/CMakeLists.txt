@@ -11,3 +11,7 @@ gtest_discover_tests(validate_dsmc DISCOVERY_TIMEOUT 60 PROPERTIES LABELS valida
 add_executable(dsmc_reference_case dsmc_reference_case.cpp)
 target_link_libraries(dsmc_reference_case PRIVATE shaker::kinetic shaker::coupling shaker::md shaker::core
                       GSL::gsl hdf5::hdf5 shaker_warnings)
+
+# One run of the convergence test's driven bed with free knobs (side measurements in docs/dsmc.md).
+add_executable(dsmc_bed_probe dsmc_bed_probe.cpp)
+target_link_libraries(dsmc_bed_probe PRIVATE shaker::kinetic shaker::core shaker_warnings)

@@ -1,22 +1,46 @@
 // Convergence of the DSMC: the error of a steady observable of a driven bed against the time step
-// and the cell height (observed order, expected 2 for the symmetric splitting and for the cell
-// size, Hadjiconstantinou, Phys. Fluids 12, 2634 (2000), doi:10.1063/1.1289393; Alexander, Garcia
-// & Alder, Phys. Fluids 10, 1540 (1998), doi:10.1063/1.869674), and the statistical noise against
+// and the cell height, with the observed orders from a fit, and the statistical noise against
 // simulators per cell. Writes dsmc_convergence.csv, dsmc_convergence.svg and dsmc_noise.csv into
-// $DSMC_REPORT_DIR (default: the working directory) for docs/dsmc.md.
+// $DSMC_REPORT_DIR (default: the working directory) for docs/dsmc.md ("Convergence and noise").
 //
-// Observable: the mean height <z> of the grains at phase 0 (a cycle average would do as well) of a
-// dilute vibrated bed in its steady state: 1250 grains on 25 x 25 sigma^2 (2 per sigma^2: peak
-// volume fraction 0.02, mean free path about 6 sigma where densest), the paper's forcing and grains
-// (e = 0.9 walton, mu = 0.5, beta0 = 0.35), Boltzmann. The time steps are incommensurate with the
-// plate period (0.618 periods / m): a commensurate step puts every collision phase at the same few
-// phases of the cycle, and the error then jumps with m instead of falling smoothly.
+// Theory: the symmetric (Strang) splitting makes the time-step error of steady averages second
+// order, and the cell-averaged collision partners make the cell-size error second order
+// (Hadjiconstantinou, Phys. Fluids 12, 2634 (2000), doi:10.1063/1.1289393; Alexander, Garcia &
+// Alder, Phys. Fluids 10, 1540 (1998), doi:10.1063/1.869674; Garcia & Wagner, Phys. Fluids 12,
+// 2621 (2000)), both only with enough simulators per cell N_c: with few, a third error mixes with
+// the other two (Rader, Gallis, Torczynski & Wagner, Phys. Fluids 18, 077102 (2006), Fourier flow;
+// here it grows like the weight). With whole-layer cells N_c is proportional to the layer height,
+// so at a fixed weight refining the layers makes that error grow.
+//
+// The bed: 1875 grains on 25 x 25 sigma^2 (3 per sigma^2), the paper's forcing and grains (walton
+// e0 = 0.9, mu = 0.5, beta0 = 0.35), Boltzmann, weight 1/4 (7500 simulators, so N_c ~ 15 even next
+// to the plate in 0.25 sigma layers). It is collision dominated: a hot dilute gas under a floating
+// layer at about 13 sigma above the plate (nu ~ 0.11, mean free path ~ 1 sigma, mean free time
+// ~ 0.2 periods), about 1.9 grain-grain collisions per grain per cycle. (The earlier dilute bed
+// with 2 grains per sigma^2 has 0.7 collisions per grain per cycle, its errors are mostly below
+// the noise in the asymptotic range, and its <z> is carried by long-lived high flights.)
+//
+// Observable: grain-grain collisions per grain per cycle, counted over the whole run (every step,
+// every phase), so its correlation time is that of the layer (a few cycles, not the long flights
+// of the few grains flying high). Statistics: R independent replicas per knob value (own seed, own
+// random initial state, 30 cycles of relaxation, then the production cycles); the error bar is
+// the replica standard error. Steps are incommensurate with the plate period (0.618 periods / m).
+//
+// Fit: X(h) = X_inf + C h^p by weighted least squares over all values of the knob, the limit X_inf
+// a free parameter (no reference run is assumed exact); p is found by profiling chi^2 over p (the
+// model is linear in X_inf and C for fixed p), its standard error from chi^2(p) = chi^2_min + 1,
+// inflated by sqrt(chi^2_min / dof) when that exceeds 1. The other knob is held at a small value
+// (dz = 0.5 sigma for the time-step sweep, dt = 0.019 periods for the cell-height sweep): its own
+// error is common to the sweep and goes into X_inf.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <string>
@@ -31,194 +55,342 @@ using namespace shaker::kinetic::validation;
 namespace {
 
 constexpr double kPhi = 0.6180339887498949;
+constexpr double kWidth = 25.0;
+constexpr double kGrains = 1875.0;
+// Simulator weight: 1/4 here; DSMC_CONVERGENCE_WEIGHT overrides it for the long offline run of
+// docs/dsmc.md (the few-simulator error falls with the weight, the cost grows as 1/weight).
+double weight() {
+  static const double w = [] {
+    const char* e = std::getenv("DSMC_CONVERGENCE_WEIGHT");
+    const double v = e ? std::strtod(e, nullptr) : 0.25;
+    return v > 0.0 && v <= 1.0 ? v : 0.25;
+  }();
+  return w;
+}
+constexpr int kWarmupCycles = 30;
 
 std::string report_path(const std::string& name) {
   const char* dir = std::getenv("DSMC_REPORT_DIR");
   return (dir ? std::string(dir) + "/" : std::string()) + name;
 }
 
-struct BedResult {
-  double z = 0, z_err = 0;
-  double lambda = 0, tau = 0;  // at the densest 1-sigma slab
+double plate_omega() { return 2.0 * std::numbers::pi * 169.0 * std::sqrt(165e-6 / 9.81); }
+double plate_period() { return 2.0 * std::numbers::pi / plate_omega(); }
+
+struct Replica {
+  double collisions = 0;    // grain-grain collisions per grain per cycle
+  double z = 0;             // mean height at phase 0 (for the record)
+  double dissipated = 0;    // grain-grain dissipation per grain per cycle (for the record)
+  double lambda = 0, tau = 0;  // densest 1-sigma slab at phase 0: mean free path, time (periods)
 };
 
-BedResult run_bed(double dt_periods, double cell_height, int cycles, std::uint64_t seed) {
+Replica run_bed(double dt_periods, double cell_height, int cycles, std::uint64_t seed) {
   DsmcParams p;
-  const double w = 25.0;
-  const std::size_t n = 1250;
-  p.width_x = p.width_y = w;
+  p.width_x = p.width_y = kWidth;
   p.height = 300.0;
   p.plate.amplitude = 3.0;
-  p.plate.omega = 2.0 * std::numbers::pi * 169.0 * std::sqrt(165e-6 / 9.81);
-  const double period = 2.0 * std::numbers::pi / p.plate.omega;
+  p.plate.omega = plate_omega();
+  const double period = plate_period();
   p.time_step = dt_periods * period;
   p.cell_height = cell_height;
   p.model = CollisionModel::boltzmann;
+  p.weight = weight();
   p.seed = seed;
-  std::mt19937_64 rng(seed);
+  const auto n = static_cast<std::size_t>(std::lround(kGrains / weight()));
+  std::mt19937_64 rng(seed * 1000003 + 17);
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> g(0, 1);
+  std::exponential_distribution<double> ex(1.0 / 9.0);
   DsmcState s;
   s.grains.resize(n);
   for (auto& q : s.grains) {
-    q.r = Vec3(u(rng) * w, u(rng) * w, 4.0 + 10.0 * u(rng));
-    q.v = Vec3(g(rng), g(rng), g(rng));
+    q.r = Vec3(u(rng) * kWidth, u(rng) * kWidth, std::min(3.5 + ex(rng), 250.0));
+    q.v = 3.0 * Vec3(g(rng), g(rng), g(rng));
   }
   Simulation sim(p, s);
-  sim.advance_to(100 * period);
-  const int blocks = 40, per = cycles / blocks;
-  std::vector<double> bz;
+  sim.advance_to(kWarmupCycles * period);
+  const double c0 = static_cast<double>(sim.counters().grain_collisions);
+  const double d0 = sim.budget().dissipated_grain;
   std::vector<double> hist(300, 0.0), v2(300, 0.0);
-  for (int b = 0; b < blocks; ++b) {
-    double acc = 0;
-    for (int c = 0; c < per; ++c) {
-      sim.advance_to(sim.time() + period);
-      double z = 0;
-      for (const auto& q : sim.grains()) {
-        z += q.r.z();
-        const int k = static_cast<int>(q.r.z());
-        if (k >= 0 && k < 300) {
-          hist[static_cast<std::size_t>(k)] += 1;
-          v2[static_cast<std::size_t>(k)] += q.v.squaredNorm() / 3.0;
-        }
+  double zsum = 0;
+  for (int c = 0; c < cycles; ++c) {
+    sim.advance_to(sim.time() + period);
+    for (const auto& q : sim.grains()) {
+      zsum += q.r.z();
+      const int k = static_cast<int>(q.r.z());
+      if (k >= 0 && k < 300) {
+        hist[static_cast<std::size_t>(k)] += 1;
+        v2[static_cast<std::size_t>(k)] += q.v.squaredNorm() / 3.0;
       }
-      acc += z / static_cast<double>(n);
     }
-    bz.push_back(acc / per);
   }
-  BedResult r;
-  r.z = mean(bz);
-  r.z_err = std_error(bz);
+  Replica r;
+  const double sims = static_cast<double>(n);
+  r.collisions = (static_cast<double>(sim.counters().grain_collisions) - c0) / sims / cycles;
+  r.dissipated = (sim.budget().dissipated_grain - d0) / kGrains / cycles;
+  r.z = zsum / sims / cycles;
   std::size_t kmax = 0;
   for (std::size_t k = 0; k < hist.size(); ++k)
     if (hist[k] > hist[kmax]) kmax = k;
-  const double dens = hist[kmax] / (blocks * per) / (w * w);
+  const double dens = weight() * hist[kmax] / cycles / (kWidth * kWidth);
   const double T = v2[kmax] / hist[kmax];
   r.lambda = 1.0 / (std::sqrt(2.0) * std::numbers::pi * dens);
-  r.tau = 1.0 / (4.0 * std::sqrt(std::numbers::pi) * dens * std::sqrt(T)) / period;  // in periods
+  r.tau = 1.0 / (4.0 * std::sqrt(std::numbers::pi) * dens * std::sqrt(T)) / period;
   return r;
 }
 
-// Weighted least-squares slope of log|err| against log h (weights from the errors' standard errors).
-double observed_order(const std::vector<double>& h, const std::vector<double>& err,
-                      const std::vector<double>& se, double& order_se) {
-  std::vector<double> x, y, w;
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    x.push_back(std::log(h[i]));
-    y.push_back(std::log(std::fabs(err[i])));
-    const double rel = se[i] / std::fabs(err[i]);
-    w.push_back(1.0 / (rel * rel));
+struct Point {
+  double dt = 0, dz = 0;  // periods, sigma
+  std::vector<Replica> reps;
+  double x = 0, se = 0;   // mean collisions per grain per cycle and its replica standard error
+  double z = 0, z_se = 0, diss = 0, diss_se = 0, lambda = 0, tau = 0;
+};
+
+Point run_point(double dt, double dz, int replicas, int cycles, std::uint64_t seed0) {
+  Point pt;
+  pt.dt = dt;
+  pt.dz = dz;
+  std::vector<double> x, z, d, l, t;
+  for (int r = 0; r < replicas; ++r) {
+    const Replica rep = run_bed(dt, dz, cycles, seed0 + static_cast<std::uint64_t>(r));
+    pt.reps.push_back(rep);
+    x.push_back(rep.collisions);
+    z.push_back(rep.z);
+    d.push_back(rep.dissipated);
+    l.push_back(rep.lambda);
+    t.push_back(rep.tau);
   }
-  double sw = 0, sx = 0, sy = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sw += w[i];
-    sx += w[i] * x[i];
-    sy += w[i] * y[i];
-  }
-  const double mx = sx / sw, my = sy / sw;
-  double sxx = 0, sxy = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    sxx += w[i] * (x[i] - mx) * (x[i] - mx);
-    sxy += w[i] * (x[i] - mx) * (y[i] - my);
-  }
-  order_se = std::sqrt(1.0 / sxx);
-  return sxy / sxx;
+  pt.x = mean(x);
+  pt.se = std_error(x);
+  pt.z = mean(z);
+  pt.z_se = std_error(z);
+  pt.diss = mean(d);
+  pt.diss_se = std_error(d);
+  pt.lambda = mean(l);
+  pt.tau = mean(t);
+  return pt;
 }
 
-// A log-log plot of the two error series with a slope-2 guide, as a self-contained SVG.
+struct Fit {
+  double limit = 0, C = 0, p = 0, p_se = 0, limit_se = 0, chi2 = 0;
+  int dof = 0;
+};
+
+// Weighted linear least squares of y = a + C h^p for fixed p; returns chi^2.
+double linear_fit(const std::vector<double>& h, const std::vector<double>& y, const std::vector<double>& se,
+                  double p, double& a, double& C, double& a_se) {
+  double S = 0, Sx = 0, Sy = 0, Sxx = 0, Sxy = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const double w = 1.0 / (se[i] * se[i]), x = std::pow(h[i], p);
+    S += w;
+    Sx += w * x;
+    Sy += w * y[i];
+    Sxx += w * x * x;
+    Sxy += w * x * y[i];
+  }
+  const double det = S * Sxx - Sx * Sx;
+  a = (Sxx * Sy - Sx * Sxy) / det;
+  C = (S * Sxy - Sx * Sy) / det;
+  a_se = std::sqrt(Sxx / det);
+  double chi2 = 0;
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    const double r = (y[i] - a - C * std::pow(h[i], p)) / se[i];
+    chi2 += r * r;
+  }
+  return chi2;
+}
+
+// X(h) = X_inf + C h^p with X_inf, C, p free: chi^2 profiled over p in [0.2, 5].
+Fit power_fit(const std::vector<double>& h, const std::vector<double>& y, const std::vector<double>& se) {
+  Fit f;
+  f.dof = static_cast<int>(h.size()) - 3;
+  std::vector<double> ps, chis;
+  double best = std::numeric_limits<double>::infinity();
+  for (double p = 0.2; p <= 5.0 + 1e-9; p += 0.001) {
+    double a, C, a_se;
+    const double chi2 = linear_fit(h, y, se, p, a, C, a_se);
+    ps.push_back(p);
+    chis.push_back(chi2);
+    if (chi2 < best) {
+      best = chi2;
+      f.p = p;
+      f.limit = a;
+      f.C = C;
+      f.limit_se = a_se;
+    }
+  }
+  f.chi2 = best;
+  // chi^2 = chi^2_min + s^2, s^2 = max(1, chi^2_min / dof): the 1-sigma interval of p.
+  const double s2 = std::max(1.0, f.dof > 0 ? best / f.dof : 1.0);
+  double lo = ps.front(), hi = ps.back();
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (chis[i] <= best + s2) {
+      lo = ps[i];
+      break;
+    }
+  for (std::size_t i = ps.size(); i-- > 0;)
+    if (chis[i] <= best + s2) {
+      hi = ps[i];
+      break;
+    }
+  f.p_se = 0.5 * (hi - lo);
+  f.limit_se *= std::sqrt(s2);
+  return f;
+}
+
+// Log-log plot of |X(h) - X_inf| against h (in units of the densest layer's mean free time or
+// path), with the replica error bars, the fitted C h^p and a slope-2 guide; self-contained SVG.
 void write_svg(const std::string& path, const std::vector<std::vector<double>>& xs,
                const std::vector<std::vector<double>>& ys, const std::vector<std::vector<double>>& es,
-               const std::vector<std::string>& names, const std::vector<double>& orders) {
-  const double W = 560, H = 420, L = 70, R = 20, T = 20, B = 60;
-  const double x0 = std::log10(0.01), x1 = std::log10(2.0), y0 = std::log10(0.005), y1 = std::log10(20.0);
+               const std::vector<std::string>& names, const std::vector<Fit>& fits,
+               const std::vector<double>& scale) {
+  const double W = 600, H = 440, L = 80, R = 20, T = 20, B = 60;
+  const double x0 = std::log10(0.05), x1 = std::log10(5.0), y0 = std::log10(3e-4), y1 = std::log10(0.5);
   auto px = [&](double x) { return L + (std::log10(x) - x0) / (x1 - x0) * (W - L - R); };
-  auto py = [&](double y) { return H - B - (std::log10(y) - y0) / (y1 - y0) * (H - T - B); };
+  auto py = [&](double y) {
+    const double ly = std::clamp(std::log10(std::max(y, 1e-12)), y0, y1);
+    return H - B - (ly - y0) / (y1 - y0) * (H - T - B);
+  };
   std::ofstream f(path);
   f << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
   f << "<rect x='" << L << "' y='" << T << "' width='" << W - L - R << "' height='" << H - T - B
     << "' fill='none' stroke='black'/>\n";
-  for (double d : {0.01, 0.1, 1.0})
+  for (double d : {0.1, 1.0})
     f << "<text x='" << px(d) - 10 << "' y='" << H - B + 16 << "'>" << d << "</text>\n";
-  for (double d : {0.01, 0.1, 1.0, 10.0})
-    f << "<text x='" << L - 40 << "' y='" << py(d) + 4 << "'>" << d << "</text>\n";
-  f << "<text x='" << L + 40 << "' y='" << H - 15
-    << "'>time step / mean free time  (o);  cell height / mean free path  (s)</text>\n";
-  f << "<text x='12' y='" << T + 150 << "' transform='rotate(-90 12," << T + 150
-    << ")'>|error of &lt;z&gt;| (sigma)</text>\n";
+  for (double d : {1e-3, 1e-2, 1e-1})
+    f << "<text x='" << L - 45 << "' y='" << py(d) + 4 << "'>" << d << "</text>\n";
+  f << "<text x='" << L + 10 << "' y='" << H - 15
+    << "'>time step / mean free time (o);  layer height / mean free path (s)</text>\n";
+  f << "<text x='14' y='" << T + 330 << "' transform='rotate(-90 14," << T + 330
+    << ")'>|collisions per grain per cycle - fitted limit|</text>\n";
   const char* colours[] = {"#1f77b4", "#d62728"};
   for (std::size_t s = 0; s < xs.size(); ++s) {
     for (std::size_t i = 0; i < xs[s].size(); ++i) {
-      const double x = px(xs[s][i]), y = py(std::fabs(ys[s][i]));
-      const double ylo = py(std::max(std::fabs(ys[s][i]) - es[s][i], 0.005)), yhi = py(std::fabs(ys[s][i]) + es[s][i]);
-      f << "<line x1='" << x << "' x2='" << x << "' y1='" << ylo << "' y2='" << yhi << "' stroke='" << colours[s] << "'/>\n";
+      const double e = ys[s][i] - fits[s].limit;
+      const double x = px(xs[s][i]), y = py(std::fabs(e));
+      const double ylo = py(std::fabs(e) - es[s][i]), yhi = py(std::fabs(e) + es[s][i]);
+      f << "<line x1='" << x << "' x2='" << x << "' y1='" << ylo << "' y2='" << yhi << "' stroke='" << colours[s]
+        << "'/>\n";
+      const char* fill = e > 0 ? "white" : colours[s];  // open symbol: error of the other sign
       if (s == 0)
-        f << "<circle cx='" << x << "' cy='" << y << "' r='4' fill='" << colours[s] << "'/>\n";
+        f << "<circle cx='" << x << "' cy='" << y << "' r='4' fill='" << fill << "' stroke='" << colours[s] << "'/>\n";
       else
-        f << "<rect x='" << x - 4 << "' y='" << y - 4 << "' width='8' height='8' fill='" << colours[s] << "'/>\n";
+        f << "<rect x='" << x - 4 << "' y='" << y - 4 << "' width='8' height='8' fill='" << fill << "' stroke='"
+          << colours[s] << "'/>\n";
     }
-    char label[200];
-    std::snprintf(label, sizeof label, "%s: observed order %.2f", names[s].c_str(), orders[s]);
-    f << "<text x='" << L + 10 << "' y='" << T + 18.0 + 16.0 * static_cast<double>(s) << "' fill='" << colours[s] << "'>" << label << "</text>\n";
+    // fitted curve |C| (x * scale)^p
+    f << "<polyline fill='none' stroke='" << colours[s] << "' points='";
+    const double xa = *std::min_element(xs[s].begin(), xs[s].end()), xb = *std::max_element(xs[s].begin(), xs[s].end());
+    for (int k = 0; k <= 40; ++k) {
+      const double x = xa * std::pow(xb / xa, k / 40.0);
+      f << px(x) << "," << py(std::fabs(fits[s].C) * std::pow(x * scale[s], fits[s].p)) << " ";
+    }
+    f << "'/>\n";
+    char label[240];
+    std::snprintf(label, sizeof label, "%s: order %.2f +- %.2f (fit, free limit)", names[s].c_str(), fits[s].p,
+                  fits[s].p_se);
+    f << "<text x='" << L + 10 << "' y='" << T + 18.0 + 16.0 * static_cast<double>(s) << "' fill='" << colours[s]
+      << "'>" << label << "</text>\n";
   }
-  // slope-2 guide through (0.1, 0.05)
-  f << "<line x1='" << px(0.03) << "' y1='" << py(0.05 * 0.09) << "' x2='" << px(1.0) << "' y2='" << py(5.0)
-    << "' stroke='gray' stroke-dasharray='4,3'/>\n<text x='" << px(0.6) << "' y='" << py(3.0) << "' fill='gray'>slope 2</text>\n";
+  // slope-2 guide
+  f << "<line x1='" << px(0.1) << "' y1='" << py(1e-3) << "' x2='" << px(1.0) << "' y2='" << py(1e-1)
+    << "' stroke='gray' stroke-dasharray='4,3'/>\n<text x='" << px(1.05) << "' y='" << py(0.1)
+    << "' fill='gray'>slope 2</text>\n";
   f << "</svg>\n";
+}
+
+void csv_point(std::ofstream& csv, const char* knob, const Point& pt, double scaled, const Fit& fit) {
+  csv << knob << "," << pt.dt << "," << pt.dz << "," << scaled << "," << pt.reps.size() << "," << pt.x << ","
+      << pt.se << "," << pt.x - fit.limit << "," << pt.z << "," << pt.z_se << "," << pt.diss << "," << pt.diss_se
+      << "\n";
 }
 
 }  // namespace
 
-// Expected: order 2 in both. Measured (docs/dsmc.md): 1.5 +- 0.13 for the time step and
-// 1.0 +- 0.1 for the cell height, with standard errors that are too small: <z> is carried by the
-// few grains flying high, whose flights are long, so the blocks of 100 cycles are not independent
-// and the reference values themselves are off by a few tenths of sigma between seeds. The second
-// order is therefore NOT demonstrated yet; the test only guards against a regression to a
-// clearly worse behaviour (order below 0.7 or above 3) and records the data.
+// Expected: order 2 in both knobs (theory above). Measured (docs/dsmc.md), two independent
+// repetitions (DSMC_CONVERGENCE_SEED = 0, 1): time step 1.66 +- 0.17 and 1.65 +- 0.10 (merged
+// 1.64 +- 0.10; chi^2 with p fixed to 2: 13.5 on 4 dof), layer height 1.66 +- 0.11 and
+// 1.12 +- 0.11 (merged 1.40 +- 0.09; p = 2: chi^2 35, p = 1: chi^2 26). So neither order is 2
+// over the resolvable range (errors 0.5% - 5%), and the profile standard error of the cell-height
+// order is probably too small (the two repetitions differ by 3.4 of them: the free limit and p
+// are strongly correlated, and 6 replicas give each error bar only to ~30%). Part of the deficit
+// is the few-simulator error (~ dt W / dz; most likely the same pairs meeting again within a
+// step's collision phase, docs/dsmc.md), the rest the pre-asymptotic range. The asserts follow
+// from these statistics: the time-step order is resolved (standard error < 0.4), exceeds 1 by
+// more than 2 standard errors and 2 by less than 3; the cell-height order is held by the guard
+// (0.7, 3) with standard error < 0.4.
 TEST(DsmcConvergence, TimeStepAndCellHeight) {
-  const int cycles = 4000;
-  const BedResult ref = run_bed(kPhi / 48.0, 0.5, cycles, 1);
-  std::printf("reference: <z> = %.4f +- %.4f, densest slab: lambda = %.2f sigma, tau = %.3f periods\n", ref.z,
-              ref.z_err, ref.lambda, ref.tau);
+  const auto wall0 = std::chrono::steady_clock::now();
+  const int replicas = 6, cycles = 200;
+  const double dz_fixed = 0.5, m_fixed = 32.0;
+  // The shared point (dt = phi/32 periods, dz = 0.5) belongs to both sweeps.
+  // DSMC_CONVERGENCE_SEED (default 0) shifts every seed: an independent repetition of the whole
+  // measurement, to check that the orders scatter by their standard errors.
+  const char* seed_env = std::getenv("DSMC_CONVERGENCE_SEED");
+  const std::uint64_t shift = seed_env ? 100000 * std::strtoull(seed_env, nullptr, 10) : 0;
+  const Point shared = run_point(kPhi / m_fixed, dz_fixed, replicas, cycles, 1000 + shift);
+  const double lambda = shared.lambda, tau = shared.tau;
+  std::printf("shared point: %.5f +- %.5f collisions per grain per cycle, <z> = %.3f; densest slab: lambda = %.2f "
+              "sigma, tau = %.3f periods\n", shared.x, shared.se, shared.z, lambda, tau);
+  std::vector<Point> dts, dzs;
+  std::uint64_t seed = 2000 + shift;
+  for (double m : {4.0, 6.0, 8.0, 12.0, 16.0}) {
+    dts.push_back(run_point(kPhi / m, dz_fixed, replicas, cycles, seed));
+    seed += 100;
+  }
+  dts.push_back(shared);
+  for (double dz : {0.25, 0.7, 1.0, 1.4, 2.0}) {
+    dzs.push_back(run_point(kPhi / m_fixed, dz, replicas, cycles, seed));
+    seed += 100;
+  }
+  dzs.push_back(shared);
+  std::sort(dzs.begin(), dzs.end(), [](const Point& a, const Point& b) { return a.dz > b.dz; });
+  auto series = [](const std::vector<Point>& pts, bool time, std::vector<double>& h, std::vector<double>& y,
+                   std::vector<double>& se) {
+    for (const Point& pt : pts) {
+      h.push_back(time ? pt.dt : pt.dz);
+      y.push_back(pt.x);
+      se.push_back(pt.se);
+    }
+  };
+  std::vector<double> th, ty, ts, ch, cy, cs;
+  series(dts, true, th, ty, ts);
+  series(dzs, false, ch, cy, cs);
+  const Fit ft = power_fit(th, ty, ts), fc = power_fit(ch, cy, cs);
+  for (const Point& pt : dts)
+    std::printf("dt = %.4f periods = %.3f tau (dz = %.2f): %.5f +- %.5f, error %+.5f\n", pt.dt, pt.dt / tau, pt.dz,
+                pt.x, pt.se, pt.x - ft.limit);
+  for (const Point& pt : dzs)
+    std::printf("dz = %.2f sigma = %.3f lambda (dt = %.4f): %.5f +- %.5f, error %+.5f\n", pt.dz, pt.dz / lambda, pt.dt,
+                pt.x, pt.se, pt.x - fc.limit);
+  std::printf("time step:   order %.2f +- %.2f, limit %.5f +- %.5f, chi2 %.2f / %d dof\n", ft.p, ft.p_se, ft.limit,
+              ft.limit_se, ft.chi2, ft.dof);
+  std::printf("cell height: order %.2f +- %.2f, limit %.5f +- %.5f, chi2 %.2f / %d dof\n", fc.p, fc.p_se, fc.limit,
+              fc.limit_se, fc.chi2, fc.dof);
   std::ofstream csv(report_path("dsmc_convergence.csv"));
-  csv << "knob,value,value_over_scale,z,z_err,error,error_err\n";
-  csv << "reference,dt=" << kPhi / 48.0 << " periods dz=0.5," << 0 << "," << ref.z << "," << ref.z_err << ",0,0\n";
-  std::vector<double> hx, he, hs;
-  for (int m : {2, 3, 4, 6, 8}) {
-    const double dt = kPhi / m;
-    const BedResult r = run_bed(dt, 0.5, cycles, 1 + static_cast<std::uint64_t>(m));
-    const double err = r.z - ref.z, se = std::hypot(r.z_err, ref.z_err);
-    std::printf("dt = %.4f periods = %.3f tau: <z> = %.4f +- %.4f, error %+.4f +- %.4f\n", dt, dt / ref.tau, r.z,
-                r.z_err, err, se);
-    csv << "time_step," << dt << "," << dt / ref.tau << "," << r.z << "," << r.z_err << "," << err << "," << se << "\n";
-    hx.push_back(dt / ref.tau);
-    he.push_back(err);
-    hs.push_back(se);
-  }
-  std::vector<double> cx, ce, cs;
-  const BedResult cref = run_bed(kPhi / 16.0, 0.5, cycles, 50);
-  for (double dz : {2.0, 3.0, 4.0, 6.0, 8.0}) {
-    const BedResult r = run_bed(kPhi / 16.0, dz, cycles, 60 + static_cast<std::uint64_t>(dz));
-    const double err = r.z - cref.z, se = std::hypot(r.z_err, cref.z_err);
-    std::printf("dz = %.2f sigma = %.3f lambda: <z> = %.4f +- %.4f, error %+.4f +- %.4f\n", dz, dz / ref.lambda,
-                r.z, r.z_err, err, se);
-    csv << "cell_height," << dz << "," << dz / ref.lambda << "," << r.z << "," << r.z_err << "," << err << "," << se
-        << "\n";
-    cx.push_back(dz / ref.lambda);
-    ce.push_back(err);
-    cs.push_back(se);
-  }
-  double pt_se, pc_se;
-  const double pt = observed_order(hx, he, hs, pt_se);
-  const double pc = observed_order(cx, ce, cs, pc_se);
-  std::printf("observed order: time step %.2f +- %.2f, cell height %.2f +- %.2f\n", pt, pt_se, pc, pc_se);
-  csv << "order,time_step," << pt << "," << pt_se << ",,,\n";
-  csv << "order,cell_height," << pc << "," << pc_se << ",,,\n";
-  write_svg(report_path("dsmc_convergence.svg"), {hx, cx}, {he, ce}, {hs, cs}, {"time step", "cell height"}, {pt, pc});
-  EXPECT_GT(pt, 0.7);
-  EXPECT_LT(pt, 3.0);
-  EXPECT_GT(pc, 0.7);
-  EXPECT_LT(pc, 3.0);
+  csv << "knob,dt_periods,dz_sigma,value_over_scale,replicas,collisions_per_grain_cycle,se,error_vs_fitted_limit,"
+         "z_mean,z_se,dissipated_per_grain_cycle,dissipated_se\n";
+  for (const Point& pt : dts) csv_point(csv, "time_step", pt, pt.dt / tau, ft);
+  for (const Point& pt : dzs) csv_point(csv, "cell_height", pt, pt.dz / lambda, fc);
+  csv << "fit,time_step,order," << ft.p << ",se," << ft.p_se << ",limit," << ft.limit << "," << ft.limit_se
+      << ",chi2/dof," << ft.chi2 << "/" << ft.dof << "\n";
+  csv << "fit,cell_height,order," << fc.p << ",se," << fc.p_se << ",limit," << fc.limit << "," << fc.limit_se
+      << ",chi2/dof," << fc.chi2 << "/" << fc.dof << "\n";
+  csv << "scale,tau_periods," << tau << ",lambda_sigma," << lambda << ",cycles," << cycles << ",warmup,"
+      << kWarmupCycles << ",weight," << weight() << "\n";
+  std::vector<double> tx, cx;
+  for (double h : th) tx.push_back(h / tau);
+  for (double h : ch) cx.push_back(h / lambda);
+  write_svg(report_path("dsmc_convergence.svg"), {tx, cx}, {ty, cy}, {ts, cs}, {"time step", "layer height"},
+            {ft, fc}, {tau, lambda});
+  std::printf("wall %.1f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+  EXPECT_LT(ft.p_se, 0.4);
+  EXPECT_GT(ft.p - 1.0, 2.0 * ft.p_se);
+  EXPECT_LT(ft.p - 2.0, 3.0 * ft.p_se);
+  EXPECT_LT(fc.p_se, 0.4);
+  EXPECT_GT(fc.p, 0.7);
+  EXPECT_LT(fc.p, 3.0);
 }
 
 // Noise against simulators per cell: the Haff cooling time t0 fitted in single replicas of a

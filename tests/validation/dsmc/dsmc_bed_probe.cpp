@@ -1,0 +1,73 @@
+// One run of the driven bed of the convergence test (validate_dsmc_convergence.cpp) with free
+// knobs, for side measurements in docs/dsmc.md (weight, time step and layer height studies).
+// Not a test.
+//
+//   dsmc_bed_probe DT_PERIODS DZ CYCLES WARMUP SEED WEIGHT [GRAINS_PER_SIGMA2 = 3]
+//
+// 25 x 25 sigma^2, the paper's forcing and grains, Boltzmann, whole-layer cells. Prints one line:
+// the knobs, grain-grain collisions per grain per cycle, grain-grain dissipation per grain per
+// cycle, the mean height at phase 0 and the wall time.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <random>
+
+#include "kinetic/simulation.hpp"
+
+using namespace shaker;
+using namespace shaker::kinetic;
+
+int main(int argc, char** argv) {
+  if (argc < 7) {
+    std::fprintf(stderr, "usage: %s DT_PERIODS DZ CYCLES WARMUP SEED WEIGHT [GRAINS_PER_SIGMA2]\n", argv[0]);
+    return 2;
+  }
+  const double dt_periods = std::atof(argv[1]), dz = std::atof(argv[2]);
+  const int cycles = std::atoi(argv[3]), warmup = std::atoi(argv[4]);
+  const std::uint64_t seed = std::strtoull(argv[5], nullptr, 10);
+  const double weight = std::atof(argv[6]);
+  const double per_area = argc > 7 ? std::atof(argv[7]) : 3.0;
+  const double w = 25.0;
+  DsmcParams p;
+  p.width_x = p.width_y = w;
+  p.height = 300.0;
+  p.plate.amplitude = 3.0;
+  p.plate.omega = 2.0 * std::numbers::pi * 169.0 * std::sqrt(165e-6 / 9.81);
+  const double period = 2.0 * std::numbers::pi / p.plate.omega;
+  p.time_step = dt_periods * period;
+  p.cell_height = dz;
+  p.weight = weight;
+  p.model = CollisionModel::boltzmann;
+  p.seed = seed;
+  const double grains = per_area * w * w;
+  const auto n = static_cast<std::size_t>(std::lround(grains / weight));
+  std::mt19937_64 rng(seed * 1000003 + 17);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> g(0, 1);
+  std::exponential_distribution<double> ex(1.0 / 9.0);
+  DsmcState s;
+  s.grains.resize(n);
+  for (auto& q : s.grains) {
+    q.r = Vec3(u(rng) * w, u(rng) * w, std::min(3.5 + ex(rng), 250.0));
+    q.v = 3.0 * Vec3(g(rng), g(rng), g(rng));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  Simulation sim(p, s);
+  sim.advance_to(warmup * period);
+  const double c0 = static_cast<double>(sim.counters().grain_collisions);
+  const double d0 = sim.budget().dissipated_grain;
+  double z = 0;
+  for (int c = 0; c < cycles; ++c) {
+    sim.advance_to(sim.time() + period);
+    for (const auto& q : sim.grains()) z += q.r.z();
+  }
+  const double sims = static_cast<double>(n);
+  std::printf("dt_periods %g dz %g weight %g seed %llu collisions %.6f dissipated %.5f z %.4f wall %.2f\n",
+              dt_periods, dz, weight, static_cast<unsigned long long>(seed),
+              (static_cast<double>(sim.counters().grain_collisions) - c0) / sims / cycles,
+              (sim.budget().dissipated_grain - d0) / grains / cycles, z / sims / cycles,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return 0;
+}
