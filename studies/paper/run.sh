@@ -2,11 +2,13 @@
 # Runs every case of studies/paper/scenes/ (two at a time) and then every plot_*.py.
 # A case whose result OUT/CASE.h5 exists is skipped; one with OUT/CASE.checkpoint.h5 is resumed
 # (`shaker resume`), so an interrupted set continues where it stopped.
-# Usage: studies/paper/run.sh [--full] [--jobs N] [--out DIR] [--no-plots] [--set KEY=VALUE]...
+# Usage: studies/paper/run.sh [--full] [--jobs N] [--out DIR] [--figs DIR] [--no-plots] [--set KEY=VALUE]...
 #   --full      the paper's width: --set box.width=200 --set grains.count=133328
-#               (default out dir then studies/paper/out_w200, figures studies/paper/figures_w200)
+#               (default out dir then studies/paper/out_w200, figures docs/figures/paper: the
+#               committed set that docs/validation.md shows)
 #   --jobs N    parallel shaker processes (default 2)
-#   --out DIR   result folder (default studies/paper/out); figures go to DIR/../figures* only by default
+#   --out DIR   result folder (default studies/paper/out)
+#   --figs DIR  figure folder (default studies/paper/figures; with --full docs/figures/paper)
 #   --set K=V   extra overrides passed to every `shaker run` (e.g. shorter smoke runs)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -29,7 +31,7 @@ while [ $# -gt 0 ]; do
 done
 if [ $full = 1 ]; then
   sets=(--set box.width=200 --set grains.count=133328 "${sets[@]}")
-  out=${out:-$here/out_w200}; figs=${figs:-$here/figures_w200}
+  out=${out:-$here/out_w200}; figs=${figs:-$root/docs/figures/paper}
 else
   out=${out:-$here/out}; figs=${figs:-$here/figures}
 fi

@@ -9,11 +9,10 @@ Every row is computed here from the HDF5 outputs; definitions (the paper gives n
   standard errors, over the uniform phases);
 - shares: sums of the time-averaged nu over slabs above a height / over all slabs;
 - T_z > T_x: share of steady slabs where the time averages differ by more than 2 s.e.;
-- gamma3: inverse-variance mean over the steady slabs of the time-averaged gamma3 (phases
-  correlated, slabs independent), with chi^2/dof of gamma3/s.e. over those slabs (how far the
-  error bars can be trusted);
-- gamma4 time invariant above: the lowest height above which, up to the top of the range of
-  steady_height, the phase-to-phase spread of gamma4 is within 3 combined standard errors;
+- gamma3: mean of the time-averaged gamma3 over the steady range, error from the scatter of its
+  10-sigma block means (blocked_mean);
+- gamma4 time invariant above: the lowest height above the density peak from which 10
+  consecutive slabs have a phase-to-phase spread of gamma4 within 3 combined standard errors;
 - lambda = sqrt(pi)/(12 sqrt(2) nu_avg) (the paper's formula), l_nu from 10-sigma exponential
   pieces (plot_mfpKn.py), Kn = lambda/l_nu;
 - steady-region gamma4: time average over z_s to z_s + 20 sigma (plot_kurtosis_Vmax.py);
@@ -47,19 +46,40 @@ def energy_ratio(out, case):
     return x.mean(), b.std(ddof=1) / np.sqrt(len(b))
 
 
-def gamma4_invariant_from(d, top, nsig=3.0):
+def gamma4_invariant_from(d, top, nsig=3.0, window=10):
+    """Lowest height above the density peak from which `window` consecutive slabs have a
+    phase-to-phase spread of gamma4 within nsig combined standard errors (as steady_height)."""
     idx = C.uniform_phases(d)
     g, ge, z = d["gamma4"][idx], d["gamma4_err"][idx], d["z"]
+    peak = int(np.nanargmax(np.nanmean(d["nu"][idx], axis=0)))
     ktop = int(np.argmin(np.abs(z - (top - 0.5 * d["dz"]))))
-    ok = []
-    for k in range(ktop + 1):
+    ok = np.zeros(len(z), bool)
+    for k in range(peak, ktop + 1):
         col, err = g[:, k], ge[:, k]
-        fin = np.all(np.isfinite(col)) and np.all(np.isfinite(err))
-        ok.append(bool(fin and col.max() - col.min() < nsig * np.sqrt(2) * err.max()))
-    ks = ktop
-    while ks > 0 and ok[ks - 1]:
-        ks -= 1
-    return z[ks] - 0.5 * d["dz"]
+        ok[k] = bool(np.all(np.isfinite(col)) and np.all(np.isfinite(err)) and
+                     col.max() - col.min() < nsig * np.sqrt(2) * err.max())
+    for k in range(peak, ktop - window + 2):
+        if ok[k:k + window].all():
+            return z[k] - 0.5 * d["dz"]
+    return np.nan
+
+
+def blocked_mean(d, key, z0, z1, block=10.0):
+    """Mean of a time-averaged field over z0 <= z < z1 with an error from the scatter of its
+    10-sigma block means (each an inverse-variance mean over its slabs): neighbouring slabs share
+    grains (one flight crosses many), so the slabs' own error bars would understate the error of
+    the mean. Returns (mean, error, number of blocks)."""
+    v, e = C.time_avg(d, key)
+    means = []
+    for a in np.arange(z0, z1, block):
+        m = C.zrange(d, a, a + block) & np.isfinite(v) & np.isfinite(e) & (e > 0)
+        if m.sum() >= 3:
+            w = 1 / e[m] ** 2
+            means.append(np.sum(w * v[m]) / w.sum())
+    means = np.array(means)
+    if len(means) < 2:
+        return np.nan, np.nan, len(means)
+    return means.mean(), means.std(ddof=1) / np.sqrt(len(means)), len(means)
 
 
 def steady_gamma4(d):
@@ -100,11 +120,7 @@ def rows_for(out):
     while k > 0 and nc[k - 1] < 1:
         k -= 1
     lowest_nc = z[k] - 0.5 * dz
-    g3, g3e = C.time_avg(d, "gamma3")
-    m = steady & np.isfinite(g3) & np.isfinite(g3e) & (g3e > 0)
-    w = 1 / g3e[m] ** 2
-    g3m, g3s = np.sum(w * g3[m]) / w.sum(), 1 / np.sqrt(w.sum())
-    chi = np.mean((g3[m] / g3e[m]) ** 2)
+    g3m, g3s, g3n = blocked_mean(d, "gamma3", zs, top)
     sel = C.zrange(d, 40, 100)
     lam = np.sqrt(np.pi) / (12 * np.sqrt(2) * nu[sel])
     pieces = [piece_fit(z[C.zrange(d, a, a + 10)], nu[C.zrange(d, a, a + 10)], nue[C.zrange(d, a, a + 10)])
@@ -142,8 +158,8 @@ def rows_for(out):
         ("about 20% of the grains in the steady region", f"{share(35):.1f}% above 35σ; {share(zs):.1f}% above z_s"),
         ("T_z > T_x in the steady region", f"in {100 * above:.0f}% of its slabs (by > 2 s.e.)"),
         ("N_coll < 1 per grain per cycle above 35σ", f"below 1 above {lowest_nc:.0f}σ; max above 35σ {np.nanmax(nc[z > 35]):.2f}"),
-        ("|γ3| < 0.01", f"{g3m:+.4f} ± {g3s:.4f} (χ²/dof of γ3/s.e. = {chi:.2f})"),
-        ("γ4 time-invariant above z ≈ 42σ", f"above {g4inv:.0f}σ (spread within 3 s.e.)"),
+        ("|γ3| < 0.01", f"{g3m:+.4f} ± {g3s:.4f} (mean of {g3n} blocks of 10σ from z_s to the top, error from their scatter)"),
+        ("γ4 time-invariant above z ≈ 42σ", f"above {g4inv:.0f}σ (phase spread within 3 s.e. in 10 slabs on)"),
         ("λ from 5σ to 280σ for 40 < z < 100", f"{np.nanmin(lam):.0f}σ to {np.nanmax(lam):.0f}σ"),
         ("l_ν from 12σ to 15σ for 40 < z < 100", f"{min(ls):.1f}σ to {max(ls):.1f}σ (10σ pieces)" if ls else "no fit"),
         ("Kn from 0.5 to 20", f"{np.nanmin(kn):.1f} to {np.nanmax(kn):.1f}"),

@@ -25,8 +25,13 @@ check "table.py exits 0" "[ $? -eq 0 ]"
 check "table has 19 statements (+ 2 header lines)" "[ \$(grep -c '^| ' \"$tmp/table.md\") -eq 21 ]"
 $py "$SRC/studies/paper/size_effect.py" "$tmp/out" "$tmp/out" "$tmp/figs" >"$tmp/size.md" 2>"$tmp/size.err"
 check "size_effect.py exits 0" "[ $? -eq 0 ]"
-check "a run against itself: zero difference, chi2 = 0" \
-  "! grep '^| e\|^| ref' \"$tmp/size.md\" | grep -v '+0.0%, 0.0, 0.0' | grep -q ."
+# every cell of every case row: no difference, chi^2 = 0, max 0 (or 'no slabs' where a steady range is empty)
+self_compare_clean() {
+  grep '^| e\|^| ref' "$tmp/size.md" | cut -d'|' -f4- | tr '|' '\n' | sed 's/^ *//; s/ *$//' | grep -v '^$' |
+    grep -vxE '(\+0\.0%|\+0\.000), 0\.0, 0\.0|no slabs' | { ! grep -q .; }
+}
+check "a run against itself: zero difference, chi2 = 0" self_compare_clean
+check "the size comparison has two tables of every case" "[ \$(grep -c '^| ref' \"$tmp/size.md\") -eq 2 ]"
 check "size_effect.png written" "[ -s \"$tmp/figs/size_effect.png\" ]"
 $py "$SRC/studies/paper/plot_FF.py" "$tmp/nowhere" "$tmp/figs" 2>"$tmp/missing.err"
 check "missing result: exit 2" "[ $? -eq 2 ]"
