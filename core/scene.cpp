@@ -427,6 +427,11 @@ Scene read_table(const toml::table& root, const std::string& file,
     s.sampling.phase_space_bins = r.integer("phase_space_bins", s.sampling.phase_space_bins, 2, 100'000);
     s.sampling.phase_space_vmax = r.number("phase_space_vmax", s.sampling.phase_space_vmax, 0.0, 1e6, true, false,
                                            "value > 0 (sqrt(g sigma))");
+    // Default 10 sigma, or the box width in a narrower box (checked against box.width in scene_check).
+    s.sampling.lateral_column_width =
+        r.number("lateral_column_width", std::min(10.0, s.box.width), 0.0, 1e6, true, false,
+                 "0 < value <= box.width (sigma)");
+    s.sampling.lateral_bands = r.number_array("lateral_bands", s.sampling.lateral_bands, -inf, inf, false);
     r.finish();
   }
   {
@@ -591,6 +596,8 @@ std::string to_toml(const Scene& s) {
                                  {"block_cycles", s.run.block_cycles}});
   toml::array phases;
   for (double p : s.sampling.phases) phases.push_back(p);
+  toml::array bands;
+  for (double e : s.sampling.lateral_bands) bands.push_back(e);
   root.insert("sampling", toml::table{{"bin_height", s.sampling.bin_height},
                                       {"phases", phases},
                                       {"vdf_bins", s.sampling.vdf_bins},
@@ -598,7 +605,9 @@ std::string to_toml(const Scene& s) {
                                       {"energy_points_per_cycle", s.sampling.energy_points_per_cycle},
                                       {"timeseries_points", s.sampling.timeseries_points},
                                       {"phase_space_bins", s.sampling.phase_space_bins},
-                                      {"phase_space_vmax", s.sampling.phase_space_vmax}});
+                                      {"phase_space_vmax", s.sampling.phase_space_vmax},
+                                      {"lateral_column_width", s.sampling.lateral_column_width},
+                                      {"lateral_bands", bands}});
   root.insert("md", toml::table{{"collapse_time", s.md.collapse_time}, {"rest_speed", s.md.rest_speed}});
   const DsmcSection& k = s.dsmc;
   root.insert("dsmc", toml::table{{"collision", to_string(k.collision)},

@@ -61,6 +61,10 @@ struct SamplingSection {
   std::int64_t timeseries_points = 100;      // periodic_cube: samples over the duration
   std::int64_t phase_space_bins = 120;       // vibrated_bed: velocity bins of the (z, v) histograms
   double phase_space_vmax = 30.0;            // their range [-vmax, vmax] (sqrt(g sigma))
+  // vibrated_bed lateral map (core/lateral_map.hpp): wanted column side (sigma; parsed default
+  // min(10, box.width)) and height band edges (sigma above the plate's mean position).
+  double lateral_column_width = 10.0;
+  std::vector<double> lateral_bands = {0.0, 10.0, 20.0, 35.0, 60.0, 100.0};
 };
 
 // Knobs of the event-driven MD (all dimensionless; see docs/scene.md).

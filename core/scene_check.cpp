@@ -178,6 +178,25 @@ void check_scene_consistency(const Scene& s, Diagnostics& d) {
       }
     }
   }
+  if (s.sampling.lateral_column_width > w) {
+    d.add(f, "sampling.lateral_column_width",
+          "wider than the box (given " + fmt(s.sampling.lateral_column_width) + " with box.width " + fmt(w) +
+              ", allowed 0 < value <= box.width)");
+  }
+  {
+    const auto& e = s.sampling.lateral_bands;
+    if (e.size() < 2) {
+      d.add(f, "sampling.lateral_bands", "needs at least 2 edges (given " + std::to_string(e.size()) +
+                                             ", allowed at least 2 strictly increasing edges in sigma)");
+    }
+    for (std::size_t i = 1; i < e.size(); ++i) {
+      if (!(e[i] > e[i - 1])) {
+        d.add(f, "sampling.lateral_bands", "must be strictly increasing (given " + fmt(e[i - 1]) + " then " +
+                                               fmt(e[i]) + ", allowed strictly increasing edges in sigma)");
+        break;
+      }
+    }
+  }
   if (s.run.block_cycles > s.run.sample_cycles && s.scene.geometry == GeometryKind::vibrated_bed) {
     d.add(f, "run.block_cycles",
           "longer than the sampling (given " + std::to_string(s.run.block_cycles) + " with run.sample_cycles " +

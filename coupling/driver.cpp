@@ -14,6 +14,7 @@
 
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
+#include "core/lateral_map.hpp"
 #include "core/phase_space.hpp"
 #include "core/profile_sampler.hpp"
 #include "core/progress.hpp"
@@ -154,6 +155,9 @@ class Run {
     if (bed_) {
       record_.series[kVzCounts].assign(phase_space_.size(), 0.0);
       record_.series[kVxCounts].assign(phase_space_.size(), 0.0);
+      lateral_ = LateralGrid::make(scene_.box.width, scene_.sampling.lateral_column_width,
+                                   scene_.sampling.lateral_bands, g.nphases);
+      for (const char* k : {kLatCounts, kLatVz, kLatVx}) record_.series[k].assign(lateral_.size(), 0.0);
     }
   }
 
@@ -174,7 +178,12 @@ class Run {
       return it == record_.series.end() ? std::size_t{0} : it->second.size();
     };
     const bool phase_space_ok =
-        !bed_ || (series_size(kVzCounts) == phase_space_.size() && series_size(kVxCounts) == phase_space_.size());
+        !bed_ || (series_size(kVzCounts) == phase_space_.size() && series_size(kVxCounts) == phase_space_.size() &&
+                  series_size(kLatCounts) == lateral_.size() && series_size(kLatVz) == lateral_.size() &&
+                  series_size(kLatVx) == lateral_.size());
+    if (bed_ && series_size(kLatCounts) == 0)
+      throw InputError(opt_.output, "", "checkpoint has no lateral map (written by a shaker older than "
+                                        "/lateral): run the scene again from the start");
     if (record_.ncoll_counts.size() != static_cast<std::size_t>(sampler_.grid().nz) || !phase_space_ok ||
         record_.next_stop < 0 || record_.next_stop > static_cast<std::int64_t>(schedule_.size()))
       throw InputError(opt_.output, "", "checkpoint does not match its scene");
@@ -251,6 +260,8 @@ class Run {
       const auto block = (st.cycle - scene_.run.transient_cycles) / scene_.run.block_cycles;
       sampler_.add_snapshot(st.phase, static_cast<int>(block), sim_->grains());
       add_phase_space(phase_space_, st.phase, sim_->grains(), record_.series[kVzCounts], record_.series[kVxCounts]);
+      add_lateral(lateral_, st.phase, sim_->grains(), record_.series[kLatCounts], record_.series[kLatVz],
+                  record_.series[kLatVx]);
     }
     if (st.energy) {
       const auto& b = sim_->budget();
@@ -287,7 +298,8 @@ class Run {
     w.attribute("/run", "grains", static_cast<std::int64_t>(scene_.grains.count));
     w.attribute("/run", "time_unit_seconds", bed_ ? std::sqrt(scene_.grains.diameter / scene_.scene.gravity) : 0.0);
     for (const auto& [name, v] : record_.series)
-      if (name.rfind("phase_space/", 0) != 0) w.write("/" + name, v);  // those are written shaped below
+      if (name.rfind("phase_space/", 0) != 0 && name.rfind("lateral/", 0) != 0)
+        w.write("/" + name, v);  // those are written shaped below
     if (bed_) {
       Profiles p = sampler_.finish();
       const auto np = static_cast<std::size_t>(sampler_.grid().nphases), nz = static_cast<std::size_t>(sampler_.grid().nz);
@@ -311,6 +323,15 @@ class Run {
       w.write("/phase_space/v_edges", phase_space_.v_edges());
       w.write("/phase_space/vz_counts", record_.series.at(kVzCounts), d3);
       w.write("/phase_space/vx_counts", record_.series.at(kVxCounts), d3);
+      // Lateral map: grains per phase, height band and column (iy, ix) over all sampled cycles,
+      // with the sums of their v_z and v_x.
+      const auto nb = static_cast<std::size_t>(lateral_.nbands()), ncol = static_cast<std::size_t>(lateral_.nc);
+      const std::vector<std::size_t> d4{np, nb, ncol, ncol};
+      w.write("/lateral/band_edges", lateral_.band_edges);
+      w.write("/lateral/column_width", std::vector<double>{lateral_.column_width()});
+      w.write("/lateral/counts", record_.series.at(kLatCounts), d4);
+      w.write("/lateral/vz_sum", record_.series.at(kLatVz), d4);
+      w.write("/lateral/vx_sum", record_.series.at(kLatVx), d4);
       w.write("/vdf/c_edges", p.c_edges);
       w.write("/vdf/counts", p.vdf_counts, {np, nz, static_cast<std::size_t>(sampler_.grid().nc)});
       // N_coll(z): collisions per grain per cycle = 2 x collisions in the bin / (mean grains in
@@ -344,6 +365,10 @@ class Run {
   PhaseSpaceGrid phase_space_;
   static constexpr const char* kVzCounts = "phase_space/vz_counts";
   static constexpr const char* kVxCounts = "phase_space/vx_counts";
+  LateralGrid lateral_;
+  static constexpr const char* kLatCounts = "lateral/counts";
+  static constexpr const char* kLatVz = "lateral/vz_sum";
+  static constexpr const char* kLatVx = "lateral/vx_sum";
 };
 
 }  // namespace

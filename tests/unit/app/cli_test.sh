@@ -31,6 +31,8 @@ expect_status 2 "unknown option" -- "$SHAKER" run "$SRC/scenes/default.toml" --b
 expect_status 0 "check default scene" -- "$SHAKER" check "$SRC/scenes/default.toml"
 grep -q "a_max/g" out.txt && ok || bad "check prints a_max/g"
 grep -q "layer depth" out.txt && ok || bad "check prints layer depth"
+grep -q "^lateral_column_width = 10" out.txt && ok || bad "check prints sampling.lateral_column_width"
+grep -q "^lateral_bands = \[0.0, 10.0, 20.0, 35.0, 60.0, 100.0\]" out.txt && ok || bad "check prints sampling.lateral_bands"
 expect_status 2 "missing scene" -- "$SHAKER" check nothere.toml
 expect_err '^error: nothere.toml: ' "missing scene message"
 
@@ -40,6 +42,15 @@ expect_err '^error: bad.toml: grains.restitution: out of range \(given 1.5 at li
 expect_err '^error: bad.toml: grains.friction: ' "friction message"
 expect_err 'did you mean "box.width"' "key suggestion"
 [ "$(wc -l < err.txt)" -eq 3 ] && ok || bad "one line per problem (got $(wc -l < err.txt))"
+
+printf '[sampling]\nlateral_column_width = 60\nlateral_bands = [0, 20, 10]\n' > bad_lateral.toml
+expect_status 2 "bad lateral keys" -- "$SHAKER" check bad_lateral.toml
+expect_err '^error: bad_lateral.toml: sampling.lateral_column_width: wider than the box \(given 60 with box.width 50' "lateral_column_width message"
+expect_err '^error: bad_lateral.toml: sampling.lateral_bands: must be strictly increasing' "lateral_bands message"
+expect_status 2 "lateral column width 0" -- "$SHAKER" check "$SRC/scenes/default.toml" --set sampling.lateral_column_width=0
+expect_err '^error: --set: sampling.lateral_column_width: out of range' "lateral_column_width range message"
+expect_status 2 "one lateral band edge" -- "$SHAKER" check "$SRC/scenes/default.toml" --set 'sampling.lateral_bands=[5]'
+expect_err '^error: .*: sampling.lateral_bands: needs at least 2 edges' "lateral_bands size message"
 
 printf '[grains\ncount = 3\n' > broken.toml
 expect_status 2 "malformed TOML" -- "$SHAKER" check broken.toml
@@ -51,7 +62,8 @@ expect_status 0 "good override" -- "$SHAKER" check "$SRC/scenes/default.toml" --
 grep -q "restitution = 0.85" out.txt && ok || bad "override visible in resolved scene"
 
 # A real run writes the result with the resolved scene inside.
-expect_status 0 "tiny run" -- "$SHAKER" run "$SRC/tests/regression/tiny.toml" -o tiny.h5 --quiet
+# (A 2 x 2 lateral map of columns of 4 sigma in the 8 sigma box, in 3 bands between 2 and 30 sigma.)
+expect_status 0 "tiny run" -- "$SHAKER" run "$SRC/tests/regression/tiny.toml" -o tiny.h5 --quiet --set sampling.lateral_column_width=3 --set 'sampling.lateral_bands=[2, 5, 12, 30]'
 [ -f tiny.h5 ] && ok || bad "tiny.h5 written"
 [ ! -e tiny.checkpoint.h5 ] && ok || bad "checkpoint removed after success"
 $PY - <<'PYEOF' && ok || bad "output layout"
@@ -79,6 +91,22 @@ assert vz.shape == (np_, nz, 120) and vx.shape == vz.shape and f["/phase_space/v
 for h in (vz, vx):
     s = h.sum(axis=(1, 2))
     assert np.all(s <= 213 * 4) and np.all(s >= 0.99 * 213 * 4), s
+# Lateral map: 2 x 2 columns of 4 sigma (wanted 3), bands [2, 5, 12, 30]. Per phase the counts
+# sum to the grains within the bands (2 <= z < 30, whole slabs of the nu profile) x 4 sampled cycles.
+edges = f["/lateral/band_edges"][()]
+assert np.array_equal(edges, [2, 5, 12, 30]), edges
+assert np.array_equal(f["/lateral/column_width"][()], [4.0])
+c, lz, lx = (f["/lateral/" + k][()] for k in ("counts", "vz_sum", "vx_sum"))
+assert c.shape == (np_, 3, 2, 2) and lz.shape == c.shape and lx.shape == c.shape, c.shape
+assert np.all(c == np.round(c)) and np.all(c >= 0)
+z = f["/profiles/z"][()]
+inside = (z > 2) & (z < 30)
+want = f["/profiles/nu"][()][:, inside].sum(axis=1) * area * 1.0 / (np.pi / 6) * 4
+assert np.allclose(c.sum(axis=(1, 2, 3)), want, rtol=1e-9, atol=1e-6), (c.sum(axis=(1, 2, 3)), want)
+assert 0 < c.sum() < 213 * 4 * np_
+# Velocity sums are finite and the mean v_z of each band is bounded.
+assert np.all(np.isfinite(lz)) and np.all(np.isfinite(lx))
+assert np.all(np.abs(lz.sum(axis=(2, 3))) <= 30 * c.sum(axis=(2, 3)))
 PYEOF
 
 # Refuses to overwrite; the earlier result stays intact.
@@ -88,7 +116,7 @@ expect_err 'exists' "overwrite message"
 cmp -s tiny.h5 tiny.keep.h5 && ok || bad "existing file untouched"
 
 # Interrupted after 9 schedule stops, then resumed: same result as the uninterrupted run.
-expect_status 1 "interrupted run" -- "$SHAKER" run "$SRC/tests/regression/tiny.toml" -o resumed.h5 --stop-after 9 --quiet
+expect_status 1 "interrupted run" -- "$SHAKER" run "$SRC/tests/regression/tiny.toml" -o resumed.h5 --stop-after 9 --quiet --set sampling.lateral_column_width=3 --set 'sampling.lateral_bands=[2, 5, 12, 30]'
 [ -f resumed.checkpoint.h5 ] && ok || bad "checkpoint written on interruption"
 [ ! -e resumed.h5 ] && ok || bad "no partial result"
 expect_status 0 "resume" -- "$SHAKER" resume resumed.checkpoint.h5 --quiet
@@ -107,6 +135,8 @@ def items(path):
 for a, b in (("tiny.h5", "resumed.h5"), ("cube.h5", "cube_r.h5")):
     x, y = items(a), items(b)
     assert x.keys() == y.keys(), (a, set(x) ^ set(y))
+    if a == "tiny.h5":  # the lateral map is compared too
+        assert {"lateral/counts", "lateral/vz_sum", "lateral/vx_sum", "lateral/band_edges"} <= set(x), sorted(x)
     for k in x:
         assert np.array_equal(np.asarray(x[k]), np.asarray(y[k]), equal_nan=True), (a, k)
 PYEOF
@@ -136,6 +166,8 @@ def items(path):
 for a, b in (("dbed.h5", "dbed_r.h5"), ("dcube.h5", "dcube_r.h5")):
     x, y = items(a), items(b)
     assert x.keys() == y.keys(), (a, set(x) ^ set(y))
+    if a == "dbed.h5":
+        assert {"lateral/counts", "lateral/vz_sum", "lateral/vx_sum"} <= set(x), sorted(x)
     for k in x:
         assert np.array_equal(np.asarray(x[k]), np.asarray(y[k]), equal_nan=True), (a, k)
 with h5py.File("dbed.h5", "r") as f:

@@ -28,7 +28,7 @@ check "size_effect.py exits 0" "[ $? -eq 0 ]"
 # every cell of every case row: no difference, chi^2 = 0, max 0 (or 'no slabs' where a steady range is empty)
 self_compare_clean() {
   grep '^| e\|^| ref' "$tmp/size.md" | cut -d'|' -f4- | tr '|' '\n' | sed 's/^ *//; s/ *$//' | grep -v '^$' |
-    grep -vxE '(\+0\.0%|\+0\.000), 0\.0, 0\.0|no slabs' | { ! grep -q .; }
+    { grep -vxE '(\+0\.0%|\+0\.000), 0\.0, 0\.0|no slabs' || true; } | { ! grep -q .; }  # grep -v exits 1 when all is clean (pipefail)
 }
 check "a run against itself: zero difference, chi2 = 0" self_compare_clean
 check "the size comparison has two tables of every case" "[ \$(grep -c '^| ref' \"$tmp/size.md\") -eq 2 ]"

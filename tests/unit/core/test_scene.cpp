@@ -114,6 +114,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"phase negative", "sampling.phases", "[-0.2]", "sampling.phases", "0 <= value"},
         BadCase{"phases unsorted", "sampling.phases", "[0.5, 0.2]", "sampling.phases", "strictly increasing"},
         BadCase{"phases empty", "sampling.phases", "[]", "sampling.phases", "at least one"},
+        BadCase{"zero column width", "sampling.lateral_column_width", "0", "sampling.lateral_column_width", "0 < value"},
+        BadCase{"negative column width", "sampling.lateral_column_width", "-5", "sampling.lateral_column_width", "out of range"},
+        BadCase{"column wider than box", "sampling.lateral_column_width", "25", "sampling.lateral_column_width", "wider than the box"},
+        BadCase{"column width string", "sampling.lateral_column_width", "\"wide\"", "sampling.lateral_column_width", "must be a number"},
+        BadCase{"bands unsorted", "sampling.lateral_bands", "[0, 20, 10]", "sampling.lateral_bands", "strictly increasing"},
+        BadCase{"bands repeated", "sampling.lateral_bands", "[0, 10, 10]", "sampling.lateral_bands", "strictly increasing"},
+        BadCase{"one band edge", "sampling.lateral_bands", "[5]", "sampling.lateral_bands", "at least 2 edges"},
+        BadCase{"bands empty", "sampling.lateral_bands", "[]", "sampling.lateral_bands", "must not be empty"},
+        BadCase{"band edge string", "sampling.lateral_bands", "[0, \"x\"]", "sampling.lateral_bands", "array of numbers"},
+        BadCase{"band edge inf", "sampling.lateral_bands", "[0, inf]", "sampling.lateral_bands", "out of range"},
         BadCase{"bad law", "grains.restitution_law", "\"waltn\"", "grains.restitution_law", "did you mean \"walton\""},
         BadCase{"bad mode", "scene.mode", "\"mdd\"", "scene.mode", "did you mean \"md\""},
         BadCase{"bad geometry", "scene.geometry", "\"cube\"", "scene.geometry", "allowed"},
@@ -140,6 +150,23 @@ INSTANTIATE_TEST_SUITE_P(
       for (auto& ch : n) if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
       return n;
     });
+
+TEST(Scene, LateralMapKeys) {
+  const Scene s = parse_scene(kBase, "s.toml");  // box.width 20
+  EXPECT_DOUBLE_EQ(s.sampling.lateral_column_width, 10.0);
+  EXPECT_EQ(s.sampling.lateral_bands, (std::vector<double>{0, 10, 20, 35, 60, 100}));
+  const Scene narrow = parse_scene(kBase, "s.toml", {{"box.width", "8"}});  // default: the whole box
+  EXPECT_DOUBLE_EQ(narrow.sampling.lateral_column_width, 8.0);
+  const Scene t = parse_scene(kBase, "s.toml", {{"sampling.lateral_column_width", "20"},
+                                                {"sampling.lateral_bands", "[-3, 0.5, 40]"}});
+  EXPECT_DOUBLE_EQ(t.sampling.lateral_column_width, 20.0);
+  EXPECT_EQ(t.sampling.lateral_bands, (std::vector<double>{-3, 0.5, 40}));
+  const std::string toml = to_toml(t);
+  EXPECT_NE(toml.find("lateral_column_width = 20"), std::string::npos) << toml;
+  EXPECT_NE(toml.find("lateral_bands = [-3.0, 0.5, 40.0]"), std::string::npos) << toml;
+  EXPECT_EQ(to_toml(parse_scene(toml, "resolved.toml")), toml);
+  EXPECT_NE(to_toml(narrow).find("lateral_column_width = 8"), std::string::npos);
+}
 
 TEST(Scene, ReportsAllProblemsAtOnce) {
   const auto d = errors_of(kBase, {{"grains.restitution", "2"}, {"grains.friction", "-1"}, {"box.width", "1"}});
