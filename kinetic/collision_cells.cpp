@@ -29,11 +29,14 @@ CellGrid::CellGrid(const DsmcParams& p)
   ny_ = p.cell_width > 0.0 ? cells_along(ly_, p.cell_width) : 1;
   dx_ = lx_ / nx_;
   dy_ = ly_ / ny_;
+  if (!(p.first_layer_height >= 0.0) || !std::isfinite(p.first_layer_height))
+    throw std::invalid_argument("DSMC first_layer_height must be finite and >= 0");
   if (bed_) {
     dz_ = p.cell_height;
+    h0_ = p.first_layer_height;
     // Most layers when the plate is at its lowest: centres span [-A + 1/2, height - 1/2].
     const double span = height_ - 1.0 + std::fabs(plate_.amplitude);
-    nz_max_ = std::max(1, static_cast<int>(std::floor(span / dz_)));
+    nz_max_ = std::max(1, static_cast<int>(std::floor(span / dz_)) + (h0_ > 0.0 && h0_ < dz_ ? 1 : 0));
   } else {
     nz_max_ = cells_along(height_, p.cell_height);
     dz_ = height_ / nz_max_;
@@ -59,6 +62,12 @@ void CellGrid::set_time(double t) {
   zbase_ = plate_.z(t) + 0.5;
   ztop_ = height_ - 0.5;
   const double span = ztop_ - zbase_;
+  if (h0_ > 0.0 && span > h0_) {
+    // layer 0 of height h0, then layers of dz; the top one takes the remainder
+    nz_active_ = std::clamp(1 + static_cast<int>(std::floor((span - h0_) / dz_)), 1, nz_max_);
+    top_height_ = nz_active_ == 1 ? span : span - h0_ - (nz_active_ - 2) * dz_;
+    return;
+  }
   nz_active_ = std::clamp(static_cast<int>(std::floor(span / dz_)), 1, nz_max_);
   top_height_ = span - (nz_active_ - 1) * dz_;
 }

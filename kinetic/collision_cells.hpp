@@ -11,6 +11,7 @@
 // exported state stores (and therefore flies and collides) its simulators in exactly the same
 // order as the one that exported it.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -47,7 +48,11 @@ class CellGrid {
     return static_cast<std::uint32_t>(clamp_index(x * inv_dx_, nx_)) +
            static_cast<std::uint32_t>(clamp_index(y * inv_dy_, ny_)) * static_cast<std::uint32_t>(nx_);
   }
-  int layer_of(double z) const { return clamp_index((z - zbase_) * inv_dz_, nz_active_); }
+  int layer_of(double z) const {
+    const double u = z - zbase_;
+    if (h0_ > 0.0) return u < h0_ ? 0 : clamp_index(1.0 + (u - h0_) * inv_dz_, nz_active_);
+    return clamp_index(u * inv_dz_, nz_active_);
+  }
   // Layer of a height that may lie outside the box (wrapped when z is periodic, else clamped).
   int layer_at(double z) const { return layer_of(periodic_z_ ? wrap_periodic(z, height_) : z); }
 
@@ -57,8 +62,12 @@ class CellGrid {
   bool locate(double x, double y, double z, std::uint32_t& cell) const;
 
   int layer_of_cell(std::uint32_t c) const { return static_cast<int>(c / ncols_); }
-  double layer_bottom(int k) const { return zbase_ + k * dz_; }
-  double layer_height(int k) const { return k == nz_active_ - 1 ? top_height_ : dz_; }
+  double layer_bottom(int k) const { return h0_ > 0.0 && k > 0 ? zbase_ + h0_ + (k - 1) * dz_ : zbase_ + k * dz_; }
+  double layer_height(int k) const {
+    if (k == nz_active_ - 1) return top_height_;
+    return k == 0 && h0_ > 0.0 ? h0_ : dz_;
+  }
+  double min_layer_height() const { return h0_ > 0.0 ? std::min(h0_, dz_) : dz_; }
   double cell_volume(int k) const { return dx_ * dy_ * layer_height(k); }
   double layer_volume(int k) const { return cell_volume(k) * ncols_; }
 
@@ -76,6 +85,7 @@ class CellGrid {
   int nx_, ny_, nz_max_;
   std::uint32_t ncols_, ncells_;
   double dx_, dy_, dz_;
+  double h0_ = 0.0;  // vibrated_bed: height of layer 0 when > 0 (DsmcParams::first_layer_height)
   double inv_dx_, inv_dy_, inv_dz_;  // multiplications instead of divisions in the hot path
   double zbase_ = 0.0, ztop_ = 0.0;  // accessible range of centres at the current time
   int nz_active_ = 1;

@@ -229,7 +229,7 @@ void CollisionSampler::enskog(const CellGrid& grid, const CellSorter& sorter, Pa
   // Neighbourhood of a cell: every cell a point within sigma of it can fall in.
   const int mx = static_cast<int>(std::ceil(1.0 / grid.dx()));
   const int my = static_cast<int>(std::ceil(1.0 / grid.dy()));
-  const int mz = static_cast<int>(std::ceil(1.0 / grid.dz()));
+  const int mz = static_cast<int>(std::ceil(1.0 / grid.min_layer_height()));
   const int nx = grid.nx(), ny = grid.ny();
   const bool all_x = 2 * mx + 1 >= nx, all_y = 2 * my + 1 >= ny;
   const bool all_z = grid.periodic_z() && 2 * mz + 1 >= nz;

@@ -53,6 +53,10 @@ struct DsmcParams {
   // cubes, none with whole layers; docs/dsmc.md). Boltzmann keeps its locality with sub-cells.
   double cell_width = 0.0;
   double cell_height = 0.5;
+  // vibrated_bed: height of layer 0, the one on the plate, when > 0 (0: cell_height like the
+  // others). For convergence studies that hold the layer at the plate fixed while refining the
+  // rest (docs/dsmc.md, "Convergence"); not a scene key.
+  double first_layer_height = 0.0;
 
   // Boltzmann partner choice: each cell is split into transient sub-cells holding about this
   // many simulators on average, and the partner is taken from the first simulator's sub-cell when

@@ -39,6 +39,42 @@ TEST(DsmcCells, BedLayersFollowThePlate) {
   }
 }
 
+// A fixed first layer (convergence studies): layer 0 is first_layer_height tall, the others dz,
+// the top one the remainder; layer_of agrees with layer_bottom / layer_height at every boundary.
+TEST(DsmcCells, FixedFirstLayer) {
+  for (double h0 : {0.25, 1.3}) {
+    DsmcParams p = test::bed_params(20.0, 50.0, 3.0, 2.0, 1.0, 0.0);
+    p.cell_height = 0.7;
+    p.first_layer_height = h0;
+    CellGrid g(p);
+    for (double t : {0.0, 0.3, 1.1, 2.5}) {
+      g.set_time(t);
+      const double zb = p.plate.z(t) + 0.5;
+      EXPECT_DOUBLE_EQ(g.layer_height(0), h0);
+      EXPECT_DOUBLE_EQ(g.layer_bottom(1), zb + h0);
+      double sum = 0;
+      for (int k = 0; k < g.layers(); ++k) {
+        if (k > 0 && k < g.layers() - 1) {
+          EXPECT_DOUBLE_EQ(g.layer_height(k), 0.7);
+        }
+        EXPECT_NEAR(g.layer_bottom(k), zb + sum, 1e-12);
+        EXPECT_EQ(g.layer_of(g.layer_bottom(k) + 0.5 * g.layer_height(k)), k);
+        sum += g.layer_height(k);
+      }
+      EXPECT_NEAR(sum, 49.5 - zb, 1e-12);
+      EXPECT_GE(g.layer_height(g.layers() - 1), 0.7 - 1e-12);
+      EXPECT_LT(g.layer_height(g.layers() - 1), 1.4);
+      EXPECT_EQ(g.layer_of(zb), 0);
+      EXPECT_EQ(g.layer_of(zb + h0 - 1e-9), 0);
+      EXPECT_EQ(g.layer_of(zb + h0 + 1e-9), 1);
+      EXPECT_LE(static_cast<std::uint32_t>(g.layers()) * g.columns(), g.cell_count());
+    }
+  }
+  DsmcParams bad = test::bed_params(20.0, 50.0, 3.0, 2.0, 1.0, 0.0);
+  bad.first_layer_height = -1.0;
+  EXPECT_THROW(CellGrid{bad}, std::invalid_argument);
+}
+
 TEST(DsmcCells, CubeCellsAndWrap) {
   DsmcParams p = test::cube_params(10.0);
   p.cell_width = 3.0;   // 10/3 -> 3 columns of 3.33

@@ -2,7 +2,9 @@
 // knobs, for side measurements in docs/dsmc.md (weight, time step and layer height studies).
 // Not a test.
 //
-//   dsmc_bed_probe DT_PERIODS DZ CYCLES WARMUP SEED WEIGHT [GRAINS_PER_SIGMA2 = 3]
+//   dsmc_bed_probe DT_PERIODS DZ CYCLES WARMUP SEED WEIGHT [GRAINS_PER_SIGMA2 = 3] [FIRST_LAYER = 0]
+//
+// FIRST_LAYER > 0 fixes the height of the layer on the plate (DsmcParams::first_layer_height).
 //
 // 25 x 25 sigma^2, the paper's forcing and grains, Boltzmann, whole-layer cells. Prints one line:
 // the knobs, grain-grain collisions per grain per cycle, grain-grain dissipation per grain per
@@ -21,7 +23,7 @@ using namespace shaker::kinetic;
 
 int main(int argc, char** argv) {
   if (argc < 7) {
-    std::fprintf(stderr, "usage: %s DT_PERIODS DZ CYCLES WARMUP SEED WEIGHT [GRAINS_PER_SIGMA2]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s DT_PERIODS DZ CYCLES WARMUP SEED WEIGHT [GRAINS_PER_SIGMA2] [FIRST_LAYER]\n", argv[0]);
     return 2;
   }
   const double dt_periods = std::atof(argv[1]), dz = std::atof(argv[2]);
@@ -29,6 +31,7 @@ int main(int argc, char** argv) {
   const std::uint64_t seed = std::strtoull(argv[5], nullptr, 10);
   const double weight = std::atof(argv[6]);
   const double per_area = argc > 7 ? std::atof(argv[7]) : 3.0;
+  const double first_layer = argc > 8 ? std::atof(argv[8]) : 0.0;
   const double w = 25.0;
   DsmcParams p;
   p.width_x = p.width_y = w;
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
   const double period = 2.0 * std::numbers::pi / p.plate.omega;
   p.time_step = dt_periods * period;
   p.cell_height = dz;
+  p.first_layer_height = first_layer;
   p.weight = weight;
   p.model = CollisionModel::boltzmann;
   p.seed = seed;
@@ -64,8 +68,8 @@ int main(int argc, char** argv) {
     for (const auto& q : sim.grains()) z += q.r.z();
   }
   const double sims = static_cast<double>(n);
-  std::printf("dt_periods %g dz %g weight %g seed %llu collisions %.6f dissipated %.5f z %.4f wall %.2f\n",
-              dt_periods, dz, weight, static_cast<unsigned long long>(seed),
+  std::printf("first_layer %g dt_periods %g dz %g weight %g seed %llu collisions %.6f dissipated %.5f z %.4f wall %.2f\n",
+              first_layer, dt_periods, dz, weight, static_cast<unsigned long long>(seed),
               (static_cast<double>(sim.counters().grain_collisions) - c0) / sims / cycles,
               (sim.budget().dissipated_grain - d0) / grains / cycles, z / sims / cycles,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
