@@ -1,5 +1,5 @@
-// Lateral map of a vibrated bed: grain counts and sums of v_z and v_x per (phase, height band,
-// column iy, column ix), columns of about sampling.lateral_column_width across the periodic x-y
+// Lateral map of a vibrated bed: grain counts and sums of v_z, v_x, v_y and v_x^2 + v_y^2 per
+// (phase, height band, column iy, column ix), columns of about sampling.lateral_column_width across the periodic x-y
 // box, so a run shows whether the bed stays laterally uniform or a mean flow (convection rolls,
 // standing patterns) develops. Stored flat as doubles so the driver's checkpoint carries them
 // like its other series.
@@ -49,11 +49,21 @@ struct LateralGrid {
   }
 };
 
-// Adds one snapshot at `phase` to the flat [nphases][nbands][nc (iy)][nc (ix)] maps: the number of
-// grains whose centre is in each column and band, and the sums of their v_z and v_x. Grains
-// outside all bands are ignored.
-inline void add_lateral(const LateralGrid& g, int phase, const std::vector<GrainState>& grains,
-                        std::vector<double>& counts, std::vector<double>& vz_sum, std::vector<double>& vx_sum) {
+// The maps one run accumulates, each flat [nphases][nbands][nc (iy)][nc (ix)]. The horizontal
+// sums give each column's mean flow and horizontal temperature, T_x = vh2/(2n) - (vx^2 + vy^2)/(2n^2),
+// so the kurtosis that a mixture of laterally different columns adds to the pooled c_x
+// distribution can be told from the local one (studies/reference/lateral.py).
+struct LateralSums {
+  std::vector<double>& counts;
+  std::vector<double>& vz_sum;
+  std::vector<double>& vx_sum;
+  std::vector<double>& vy_sum;
+  std::vector<double>& vh2_sum;  // sum of v_x^2 + v_y^2
+};
+
+// Adds one snapshot at `phase`: the number of grains whose centre is in each column and band, and
+// the sums of their velocities. Grains outside all bands are ignored.
+inline void add_lateral(const LateralGrid& g, int phase, const std::vector<GrainState>& grains, LateralSums m) {
   const auto nc = static_cast<std::size_t>(g.nc);
   const auto nb = static_cast<std::size_t>(g.nbands());
   for (const auto& gr : grains) {
@@ -62,9 +72,11 @@ inline void add_lateral(const LateralGrid& g, int phase, const std::vector<Grain
     const std::size_t i =
         ((static_cast<std::size_t>(phase) * nb + static_cast<std::size_t>(b)) * nc + static_cast<std::size_t>(g.column(gr.r.y()))) * nc +
         static_cast<std::size_t>(g.column(gr.r.x()));
-    counts[i] += 1.0;
-    vz_sum[i] += gr.v.z();
-    vx_sum[i] += gr.v.x();
+    m.counts[i] += 1.0;
+    m.vz_sum[i] += gr.v.z();
+    m.vx_sum[i] += gr.v.x();
+    m.vy_sum[i] += gr.v.y();
+    m.vh2_sum[i] += gr.v.x() * gr.v.x() + gr.v.y() * gr.v.y();
   }
 }
 

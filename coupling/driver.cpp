@@ -3,6 +3,7 @@
 // boundaries, and the result written atomically at the end.
 #include "coupling/driver.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -157,7 +158,7 @@ class Run {
       record_.series[kVxCounts].assign(phase_space_.size(), 0.0);
       lateral_ = LateralGrid::make(scene_.box.width, scene_.sampling.lateral_column_width,
                                    scene_.sampling.lateral_bands, g.nphases);
-      for (const char* k : {kLatCounts, kLatVz, kLatVx}) record_.series[k].assign(lateral_.size(), 0.0);
+      for (const char* k : kLatSeries) record_.series[k].assign(lateral_.size(), 0.0);
     }
   }
 
@@ -179,9 +180,9 @@ class Run {
     };
     const bool phase_space_ok =
         !bed_ || (series_size(kVzCounts) == phase_space_.size() && series_size(kVxCounts) == phase_space_.size() &&
-                  series_size(kLatCounts) == lateral_.size() && series_size(kLatVz) == lateral_.size() &&
-                  series_size(kLatVx) == lateral_.size());
-    if (bed_ && series_size(kLatCounts) == 0)
+                  std::all_of(std::begin(kLatSeries), std::end(kLatSeries),
+                              [&](const char* k) { return series_size(k) == lateral_.size(); }));
+    if (bed_ && std::any_of(std::begin(kLatSeries), std::end(kLatSeries), [&](const char* k) { return series_size(k) == 0; }))
       throw InputError(opt_.output, "", "checkpoint has no lateral map (written by a shaker older than "
                                         "/lateral): run the scene again from the start");
     if (record_.ncoll_counts.size() != static_cast<std::size_t>(sampler_.grid().nz) || !phase_space_ok ||
@@ -260,8 +261,9 @@ class Run {
       const auto block = (st.cycle - scene_.run.transient_cycles) / scene_.run.block_cycles;
       sampler_.add_snapshot(st.phase, static_cast<int>(block), sim_->grains());
       add_phase_space(phase_space_, st.phase, sim_->grains(), record_.series[kVzCounts], record_.series[kVxCounts]);
-      add_lateral(lateral_, st.phase, sim_->grains(), record_.series[kLatCounts], record_.series[kLatVz],
-                  record_.series[kLatVx]);
+      add_lateral(lateral_, st.phase, sim_->grains(),
+                  {record_.series[kLatSeries[0]], record_.series[kLatSeries[1]], record_.series[kLatSeries[2]],
+                   record_.series[kLatSeries[3]], record_.series[kLatSeries[4]]});
     }
     if (st.energy) {
       const auto& b = sim_->budget();
@@ -329,9 +331,7 @@ class Run {
       const std::vector<std::size_t> d4{np, nb, ncol, ncol};
       w.write("/lateral/band_edges", lateral_.band_edges);
       w.write("/lateral/column_width", std::vector<double>{lateral_.column_width()});
-      w.write("/lateral/counts", record_.series.at(kLatCounts), d4);
-      w.write("/lateral/vz_sum", record_.series.at(kLatVz), d4);
-      w.write("/lateral/vx_sum", record_.series.at(kLatVx), d4);
+      for (const char* k : kLatSeries) w.write(std::string("/") + k, record_.series.at(k), d4);
       w.write("/vdf/c_edges", p.c_edges);
       w.write("/vdf/counts", p.vdf_counts, {np, nz, static_cast<std::size_t>(sampler_.grid().nc)});
       // N_coll(z): collisions per grain per cycle = 2 x collisions in the bin / (mean grains in
@@ -366,9 +366,9 @@ class Run {
   static constexpr const char* kVzCounts = "phase_space/vz_counts";
   static constexpr const char* kVxCounts = "phase_space/vx_counts";
   LateralGrid lateral_;
-  static constexpr const char* kLatCounts = "lateral/counts";
-  static constexpr const char* kLatVz = "lateral/vz_sum";
-  static constexpr const char* kLatVx = "lateral/vx_sum";
+  // in LateralSums order
+  static constexpr const char* kLatSeries[] = {"lateral/counts", "lateral/vz_sum", "lateral/vx_sum", "lateral/vy_sum",
+                                               "lateral/vh2_sum"};
 };
 
 }  // namespace

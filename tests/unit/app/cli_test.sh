@@ -107,6 +107,12 @@ assert 0 < c.sum() < 213 * 4 * np_
 # Velocity sums are finite and the mean v_z of each band is bounded.
 assert np.all(np.isfinite(lz)) and np.all(np.isfinite(lx))
 assert np.all(np.abs(lz.sum(axis=(2, 3))) <= 30 * c.sum(axis=(2, 3)))
+# Each column's horizontal temperature is >= 0 (sum v^2 >= (sum v)^2 / n, Cauchy-Schwarz).
+ly, lh = f["/lateral/vy_sum"][()], f["/lateral/vh2_sum"][()]
+assert ly.shape == c.shape and lh.shape == c.shape
+n = np.where(c > 0, c, 1)
+assert np.all(lh - (lx ** 2 + ly ** 2) / n >= -1e-9 * (1 + lh)), (lh - (lx ** 2 + ly ** 2) / n).min()
+assert np.all(lh[c > 0] > 0) and np.all(lh[c == 0] == 0)
 PYEOF
 
 # Refuses to overwrite; the earlier result stays intact.
@@ -136,7 +142,7 @@ for a, b in (("tiny.h5", "resumed.h5"), ("cube.h5", "cube_r.h5")):
     x, y = items(a), items(b)
     assert x.keys() == y.keys(), (a, set(x) ^ set(y))
     if a == "tiny.h5":  # the lateral map is compared too
-        assert {"lateral/counts", "lateral/vz_sum", "lateral/vx_sum", "lateral/band_edges"} <= set(x), sorted(x)
+        assert {"lateral/counts", "lateral/vz_sum", "lateral/vx_sum", "lateral/vy_sum", "lateral/vh2_sum", "lateral/band_edges"} <= set(x), sorted(x)
     for k in x:
         assert np.array_equal(np.asarray(x[k]), np.asarray(y[k]), equal_nan=True), (a, k)
 PYEOF
@@ -167,7 +173,7 @@ for a, b in (("dbed.h5", "dbed_r.h5"), ("dcube.h5", "dcube_r.h5")):
     x, y = items(a), items(b)
     assert x.keys() == y.keys(), (a, set(x) ^ set(y))
     if a == "dbed.h5":
-        assert {"lateral/counts", "lateral/vz_sum", "lateral/vx_sum"} <= set(x), sorted(x)
+        assert {"lateral/counts", "lateral/vz_sum", "lateral/vx_sum", "lateral/vy_sum", "lateral/vh2_sum"} <= set(x), sorted(x)
     for k in x:
         assert np.array_equal(np.asarray(x[k]), np.asarray(y[k]), equal_nan=True), (a, k)
 with h5py.File("dbed.h5", "r") as f:

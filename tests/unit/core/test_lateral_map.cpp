@@ -15,13 +15,15 @@ namespace {
 GrainState grain(double x, double y, double z, double vx = 0.0, double vz = 0.0) {
   GrainState g;
   g.r = Vec3(x, y, z);
-  g.v = Vec3(vx, 0.7, vz);  // v_y is not recorded
+  g.v = Vec3(vx, 0.7, vz);
   return g;
 }
 
 struct Maps {
-  std::vector<double> counts, vz, vx;
-  explicit Maps(const LateralGrid& g) : counts(g.size(), 0.0), vz(g.size(), 0.0), vx(g.size(), 0.0) {}
+  std::vector<double> counts, vz, vx, vy, vh2;
+  explicit Maps(const LateralGrid& g)
+      : counts(g.size(), 0.0), vz(g.size(), 0.0), vx(g.size(), 0.0), vy(g.size(), 0.0), vh2(g.size(), 0.0) {}
+  LateralSums sums() { return {counts, vz, vx, vy, vh2}; }
 };
 
 std::size_t at(const LateralGrid& g, int phase, int band, int iy, int ix) {
@@ -54,10 +56,12 @@ TEST(LateralMap, CountsAndSumsExact) {
       grain(12.0, 18.0, 10.0, 0.25, 3.0), // band 1 (edge 10 belongs to the upper band), (1, 1)
       grain(3.0, 11.0, 29.0, 1.0, -0.5),  // band 1, (1, 0)
   };
-  add_lateral(g, 1, grains, m.counts, m.vz, m.vx);
+  add_lateral(g, 1, grains, m.sums());
   EXPECT_EQ(m.counts[at(g, 1, 0, 0, 0)], 2.0);
   EXPECT_EQ(m.vz[at(g, 1, 0, 0, 0)], 3.0);
   EXPECT_EQ(m.vx[at(g, 1, 0, 0, 0)], -1.0);
+  EXPECT_DOUBLE_EQ(m.vy[at(g, 1, 0, 0, 0)], 1.4);                           // 0.7 + 0.7
+  EXPECT_DOUBLE_EQ(m.vh2[at(g, 1, 0, 0, 0)], 0.25 + 0.49 + 2.25 + 0.49);    // v_x^2 + v_y^2 of both
   EXPECT_EQ(m.counts[at(g, 1, 0, 0, 1)], 1.0);
   EXPECT_EQ(m.vz[at(g, 1, 0, 0, 1)], -4.0);
   EXPECT_EQ(m.vx[at(g, 1, 0, 0, 1)], 2.0);
@@ -71,7 +75,7 @@ TEST(LateralMap, CountsAndSumsExact) {
   for (int b = 0; b < 2; ++b)
     for (int iy = 0; iy < 2; ++iy)
       for (int ix = 0; ix < 2; ++ix) EXPECT_EQ(m.counts[at(g, 0, b, iy, ix)], 0.0);
-  add_lateral(g, 1, grains, m.counts, m.vz, m.vx);
+  add_lateral(g, 1, grains, m.sums());
   EXPECT_EQ(m.counts[at(g, 1, 0, 0, 0)], 4.0);
   EXPECT_EQ(m.vz[at(g, 1, 0, 0, 0)], 6.0);
 }
@@ -80,7 +84,7 @@ TEST(LateralMap, GrainsOutsideTheBandsIgnored) {
   const LateralGrid g = LateralGrid::make(20.0, 10.0, {0.0, 10.0, 30.0}, 1);
   Maps m(g);
   add_lateral(g, 0, {grain(1, 1, -0.5, 1, 1), grain(1, 1, 30.0, 1, 1), grain(1, 1, 250.0, 1, 1), grain(1, 1, -3.0)},
-              m.counts, m.vz, m.vx);
+              m.sums());
   for (std::size_t i = 0; i < g.size(); ++i) {
     EXPECT_EQ(m.counts[i], 0.0);
     EXPECT_EQ(m.vz[i], 0.0);
@@ -98,7 +102,7 @@ TEST(LateralMap, PeriodicEdgesWrapConsistently) {
     EXPECT_EQ(g.column(-1e-12), 2) << w;  // just below 0 is the last column
     EXPECT_EQ(g.column(w + 1e-9), 0) << w;
     Maps m(g);
-    add_lateral(g, 0, {grain(w, w, 0.5), grain(0.0, 0.0, 0.5), grain(-1e-12, w - 1e-9, 0.5)}, m.counts, m.vz, m.vx);
+    add_lateral(g, 0, {grain(w, w, 0.5), grain(0.0, 0.0, 0.5), grain(-1e-12, w - 1e-9, 0.5)}, m.sums());
     EXPECT_EQ(m.counts[at(g, 0, 0, 0, 0)], 2.0) << w;
     EXPECT_EQ(m.counts[at(g, 0, 0, 2, 2)], 1.0) << w;
   }
