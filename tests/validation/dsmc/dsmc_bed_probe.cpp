@@ -16,6 +16,7 @@
 #include <numbers>
 #include <random>
 
+#include "dsmc_validation_util.hpp"
 #include "kinetic/simulation.hpp"
 
 using namespace shaker;
@@ -47,16 +48,7 @@ int main(int argc, char** argv) {
   p.seed = seed;
   const double grains = per_area * w * w;
   const auto n = static_cast<std::size_t>(std::lround(grains / weight));
-  std::mt19937_64 rng(seed * 1000003 + 17);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::normal_distribution<double> g(0, 1);
-  std::exponential_distribution<double> ex(1.0 / 9.0);
-  DsmcState s;
-  s.grains.resize(n);
-  for (auto& q : s.grains) {
-    q.r = Vec3(u(rng) * w, u(rng) * w, std::min(3.5 + ex(rng), 250.0));
-    q.v = 3.0 * Vec3(g(rng), g(rng), g(rng));
-  }
+  const DsmcState s = validation::driven_bed_state(n, w, seed);
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(p, s);
   sim.advance_to(warmup * period);

@@ -1,6 +1,7 @@
 // Helpers of the DSMC validation tests: cube runs in initial-mean-free-time units, replica
 // statistics, and the literature formulas the tests compare with.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -179,6 +180,23 @@ inline double slope(const std::vector<double>& x, const std::vector<double>& y) 
     sxx += (x[i] - mx) * (x[i] - mx);
   }
   return sxy / sxx;
+}
+
+// Initial state of the driven bed of the convergence measurement (validate_dsmc_convergence.cpp,
+// dsmc_bed_probe.cpp): n simulators spread over the width x width bottom, heights 3.5 sigma plus
+// an exponential of mean 9 (capped at 250), Gaussian velocities of temperature 9; seeded.
+inline DsmcState driven_bed_state(std::size_t n, double width, std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 1000003 + 17);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> g(0, 1);
+  std::exponential_distribution<double> ex(1.0 / 9.0);
+  DsmcState s;
+  s.grains.resize(n);
+  for (auto& q : s.grains) {
+    q.r = Vec3(u(rng) * width, u(rng) * width, std::min(3.5 + ex(rng), 250.0));
+    q.v = 3.0 * Vec3(g(rng), g(rng), g(rng));
+  }
+  return s;
 }
 
 }  // namespace shaker::kinetic::validation

@@ -97,16 +97,7 @@ Replica run_bed(double dt_periods, double cell_height, int cycles, std::uint64_t
   p.weight = weight();
   p.seed = seed;
   const auto n = static_cast<std::size_t>(std::lround(kGrains / weight()));
-  std::mt19937_64 rng(seed * 1000003 + 17);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::normal_distribution<double> g(0, 1);
-  std::exponential_distribution<double> ex(1.0 / 9.0);
-  DsmcState s;
-  s.grains.resize(n);
-  for (auto& q : s.grains) {
-    q.r = Vec3(u(rng) * kWidth, u(rng) * kWidth, std::min(3.5 + ex(rng), 250.0));
-    q.v = 3.0 * Vec3(g(rng), g(rng), g(rng));
-  }
+  const DsmcState s = validation::driven_bed_state(n, kWidth, seed);
   Simulation sim(p, s);
   sim.advance_to(kWarmupCycles * period);
   const double c0 = static_cast<double>(sim.counters().grain_collisions);
