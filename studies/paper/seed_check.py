@@ -1,0 +1,49 @@
+#!/usr/bin/python3
+"""Are the error bars right? Compares two independent replicas (different scene.seed) of the
+paper's cases, case by case: the steady-region gamma4 (time average over z_s to z_s + 20 sigma,
+as table.py) and the share of grains above 35 sigma. If the batch-means errors were complete, the
+differences would scatter with an rms of 1 combined error.
+Usage: seed_check.py OUT_SEED1 OUT_SEED2   (e.g. studies/paper/out_w200 studies/paper/out_w200_seed2,
+made by run.sh --full and run.sh --full --out studies/paper/out_w200_seed2 --set scene.seed=2)
+Prints a markdown table and the rms of the differences in units of the combined batch errors."""
+import os
+import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ in the study folder
+import numpy as np  # noqa: E402
+
+import common as C  # noqa: E402
+from table import steady_gamma4  # noqa: E402
+
+
+def share_above(d, h=35.0):
+    nu, _ = C.time_avg(d, "nu")
+    nu = np.nan_to_num(nu)
+    return 100 * nu[d["z"] > h].sum() / nu.sum()
+
+
+def main(argv):
+    if len(argv) < 3:
+        C.fail("usage: seed_check.py OUT_SEED1 OUT_SEED2")
+    o1, o2 = argv[1], argv[2]
+    cases = sorted(f[:-3] for f in os.listdir(o2) if f.endswith(".h5") and not f.endswith("checkpoint.h5")
+                   and os.path.exists(os.path.join(o1, f)))
+    if not cases:
+        C.fail(f"no case has a result in both {o1} and {o2}")
+    print("| case | γ4, z_s to z_s + 20σ: first | second | difference / combined batch error | grains above 35σ: first / second |")
+    print("| --- | --- | --- | --- | --- |")
+    z = []
+    for c in cases:
+        a, b = C.load(o1, c), C.load(o2, c)
+        ga, gb = steady_gamma4(a), steady_gamma4(b)
+        r = (gb[0] - ga[0]) / np.hypot(ga[1], gb[1])
+        z.append(r)
+        print(f"| {c} | {ga[0]:.3f} ± {ga[1]:.3f} | {gb[0]:.3f} ± {gb[1]:.3f} | {r:+.1f} | "
+              f"{share_above(a):.1f}% / {share_above(b):.1f}% |")
+    print(f"\nrms of the differences: {np.sqrt(np.mean(np.square(z))):.2f} combined batch errors over {len(z)} cases "
+          "(1 if the error bars were complete)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
