@@ -178,14 +178,14 @@ class Run {
       const auto it = record_.series.find(name);
       return it == record_.series.end() ? std::size_t{0} : it->second.size();
     };
-    const bool phase_space_ok =
+    const bool maps_ok =
         !bed_ || (series_size(kVzCounts) == phase_space_.size() && series_size(kVxCounts) == phase_space_.size() &&
                   std::all_of(std::begin(kLatSeries), std::end(kLatSeries),
                               [&](const char* k) { return series_size(k) == lateral_.size(); }));
     if (bed_ && std::any_of(std::begin(kLatSeries), std::end(kLatSeries), [&](const char* k) { return series_size(k) == 0; }))
       throw InputError(opt_.output, "", "checkpoint has no lateral map (written by a shaker older than "
                                         "/lateral): run the scene again from the start");
-    if (record_.ncoll_counts.size() != static_cast<std::size_t>(sampler_.grid().nz) || !phase_space_ok ||
+    if (record_.ncoll_counts.size() != static_cast<std::size_t>(sampler_.grid().nz) || !maps_ok ||
         record_.next_stop < 0 || record_.next_stop > static_cast<std::int64_t>(schedule_.size()))
       throw InputError(opt_.output, "", "checkpoint does not match its scene");
     sampler_.restore(cp.sampler_raw);
@@ -261,9 +261,9 @@ class Run {
       const auto block = (st.cycle - scene_.run.transient_cycles) / scene_.run.block_cycles;
       sampler_.add_snapshot(st.phase, static_cast<int>(block), sim_->grains());
       add_phase_space(phase_space_, st.phase, sim_->grains(), record_.series[kVzCounts], record_.series[kVxCounts]);
+      auto& m = record_.series;
       add_lateral(lateral_, st.phase, sim_->grains(),
-                  {record_.series[kLatSeries[0]], record_.series[kLatSeries[1]], record_.series[kLatSeries[2]],
-                   record_.series[kLatSeries[3]], record_.series[kLatSeries[4]]});
+                  {m[kLatSeries[0]], m[kLatSeries[1]], m[kLatSeries[2]], m[kLatSeries[3]], m[kLatSeries[4]]});
     }
     if (st.energy) {
       const auto& b = sim_->budget();
@@ -326,7 +326,7 @@ class Run {
       w.write("/phase_space/vz_counts", record_.series.at(kVzCounts), d3);
       w.write("/phase_space/vx_counts", record_.series.at(kVxCounts), d3);
       // Lateral map: grains per phase, height band and column (iy, ix) over all sampled cycles,
-      // with the sums of their v_z and v_x.
+      // with the sums of their v_z, v_x, v_y and v_x^2 + v_y^2.
       const auto nb = static_cast<std::size_t>(lateral_.nbands()), ncol = static_cast<std::size_t>(lateral_.nc);
       const std::vector<std::size_t> d4{np, nb, ncol, ncol};
       w.write("/lateral/band_edges", lateral_.band_edges);

@@ -62,8 +62,9 @@ void CellGrid::set_time(double t) {
   zbase_ = plate_.z(t) + 0.5;
   ztop_ = height_ - 0.5;
   const double span = ztop_ - zbase_;
-  if (h0_ > 0.0 && span > h0_) {
-    // layer 0 of height h0, then layers of dz; the top one takes the remainder
+  if (h0_ > 0.0) {
+    // layer 0 of height h0, then layers of dz; the top one takes the remainder (all of the span
+    // when it is no taller than h0)
     nz_active_ = std::clamp(1 + static_cast<int>(std::floor((span - h0_) / dz_)), 1, nz_max_);
     top_height_ = nz_active_ == 1 ? span : span - h0_ - (nz_active_ - 2) * dz_;
     return;

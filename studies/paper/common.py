@@ -139,6 +139,14 @@ def vdf(d, z0, z1, phases=None):
     return c, n / (tot * w), np.sqrt(var) / (tot * w), tot
 
 
+def share_above(d, h):
+    """Percentage of the grains above height h: time-averaged nu summed over the slabs above h
+    over its sum over all slabs."""
+    nu, _ = time_avg(d, "nu")
+    nu = np.nan_to_num(nu)
+    return 100 * nu[d["z"] > h].sum() / nu.sum()
+
+
 def fmb(c):
     return np.exp(-c ** 2) / np.sqrt(np.pi)
 

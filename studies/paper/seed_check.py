@@ -16,12 +16,6 @@ import common as C  # noqa: E402
 from table import steady_gamma4  # noqa: E402
 
 
-def share_above(d, h=35.0):
-    nu, _ = C.time_avg(d, "nu")
-    nu = np.nan_to_num(nu)
-    return 100 * nu[d["z"] > h].sum() / nu.sum()
-
-
 def main(argv):
     if len(argv) < 3:
         C.fail("usage: seed_check.py OUT_SEED1 OUT_SEED2")
@@ -39,7 +33,7 @@ def main(argv):
         r = (gb[0] - ga[0]) / np.hypot(ga[1], gb[1])
         z.append(r)
         print(f"| {c} | {ga[0]:.3f} ± {ga[1]:.3f} | {gb[0]:.3f} ± {gb[1]:.3f} | {r:+.1f} | "
-              f"{share_above(a):.1f}% / {share_above(b):.1f}% |")
+              f"{C.share_above(a, 35.0):.1f}% / {C.share_above(b, 35.0):.1f}% |")
     print(f"\nrms of the differences: {np.sqrt(np.mean(np.square(z))):.2f} combined batch errors over {len(z)} cases "
           "(1 if the error bars were complete)")
     return 0

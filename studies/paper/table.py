@@ -107,8 +107,7 @@ def rows_for(out):
     idx = C.uniform_phases(d)
     zs, top = C.steady_height(d)
     nu, nue = C.time_avg(d, "nu")
-    nu0 = np.nan_to_num(nu)
-    share = lambda h: 100 * nu0[z > h].sum() / nu0.sum()  # noqa: E731
+    share = lambda h: C.share_above(d, h)  # noqa: E731
     steady = C.zrange(d, zs, top)
     tz, tze = C.time_avg(d, "Tz")
     tx, txe = C.time_avg(d, "Tx")

@@ -45,9 +45,10 @@ def load(path):
     with h5py.File(path, "r") as f:
         if "/lateral" not in f:
             sys.exit(f"{path}: no /lateral map (a vibrated_bed result of a shaker with the lateral map is needed)")
-        d = {k: f["/lateral/" + k][()] for k in ("band_edges", "column_width", "counts", "vz_sum", "vx_sum")}
-        for k in ("z", "nu", "Tz", "Tx", "phase"):
+        d = {k: f["/lateral/" + k][()] for k in f["/lateral"].keys()}  # every map the file has
+        for k in ("z", "nu", "Tz", "Tx", "Tx_err", "gamma4", "phase"):
             d[k] = f["/profiles/" + k][()]
+        d["vdf"] = f["/vdf/counts"][()]
         d["grains"] = int(f["/run"].attrs["grains"])
         toml = f["/scene"].attrs["toml"]
         d["scene"] = toml.decode() if isinstance(toml, bytes) else toml

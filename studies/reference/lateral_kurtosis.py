@@ -17,21 +17,21 @@ table gives gamma4_mix with that bias subtracted ("corrected") and the bias itse
 gamma4: the count-weighted mean of /profiles/gamma4 over the band's slabs. All values are averages
 over the sampled phases. Bands whose columns hold fewer than 50 grains on average are skipped.
 """
+import os
 import sys
 
-import h5py
 import numpy as np
+
+sys.dont_write_bytecode = True  # no __pycache__ in the study folder
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import lateral  # noqa: E402
 
 
 def load(path):
-    with h5py.File(path, "r") as f:
-        if "/lateral/vh2_sum" not in f:
-            sys.exit(f"{path}: no /lateral/vh2_sum (needs a shaker that writes the horizontal sums)")
-        d = {k: f["/lateral/" + k][()] for k in ("band_edges", "counts", "vx_sum", "vy_sum", "vh2_sum")}
-        for k in ("z", "nu", "Tx", "Tx_err", "gamma4"):
-            d[k] = f["/profiles/" + k][()]
-        d["vdf"] = f["/vdf/counts"][()]
-        d["width"] = float(f["/lateral/column_width"][()][0]) * d["counts"].shape[-1]
+    d = lateral.load(path)
+    if "vh2_sum" not in d:
+        sys.exit(f"{path}: no /lateral/vh2_sum (needs a shaker that writes the horizontal sums)")
+    d["width"] = float(d["column_width"][0]) * d["counts"].shape[-1]
     return d
 
 

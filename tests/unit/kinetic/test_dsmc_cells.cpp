@@ -70,6 +70,14 @@ TEST(DsmcCells, FixedFirstLayer) {
       EXPECT_LE(static_cast<std::uint32_t>(g.layers()) * g.columns(), g.cell_count());
     }
   }
+  // A first layer taller than the box: one layer holding the whole span.
+  DsmcParams tall = test::bed_params(20.0, 50.0, 3.0, 2.0, 1.0, 0.0);
+  tall.first_layer_height = 100.0;
+  CellGrid gt(tall);
+  gt.set_time(0.3);
+  EXPECT_EQ(gt.layers(), 1);
+  EXPECT_NEAR(gt.layer_height(0), 49.5 - (tall.plate.z(0.3) + 0.5), 1e-12);
+  EXPECT_EQ(gt.layer_of(49.0), 0);
   DsmcParams bad = test::bed_params(20.0, 50.0, 3.0, 2.0, 1.0, 0.0);
   bad.first_layer_height = -1.0;
   EXPECT_THROW(CellGrid{bad}, std::invalid_argument);
