@@ -36,6 +36,11 @@ $py "$SRC/studies/paper/seed_check.py" "$tmp/out" "$tmp/out" >"$tmp/seed.md" 2>&
 check "seed_check.py against itself: rms 0 over every case" \
   "grep -q 'rms of the differences: 0.00 combined batch errors over $n_scenes cases' \"$tmp/seed.md\""
 check "size_effect.png written" "[ -s \"$tmp/figs/size_effect.png\" ]"
+# the DSMC convergence plots of docs/dsmc.md, from the committed data
+for d in dsmc_convergence dsmc_convergence_resolved; do
+  $py "$SRC/docs/$d.py" "$SRC/docs/$d.csv" "$tmp/figs/$d.png" >/dev/null 2>"$tmp/$d.err"
+  check "docs/$d.py writes its figure" "[ -s \"$tmp/figs/$d.png\" ]"
+done
 $py "$SRC/studies/paper/plot_FF.py" "$tmp/nowhere" "$tmp/figs" 2>"$tmp/missing.err"
 check "missing result: exit 2" "[ $? -eq 2 ]"
 check "missing result: message names the file" "grep -q 'nowhere/ref.h5' \"$tmp/missing.err\""

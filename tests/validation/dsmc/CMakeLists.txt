@@ -1,9 +1,10 @@
 # DSMC validation against literature oracles and against MD (ctest -L validation): minutes.
+find_package(Threads REQUIRED)  # the convergence test runs its independent replicas on all cores
 add_executable(validate_dsmc
   validate_dsmc_cooling.cpp
   validate_dsmc_equilibrium.cpp
   validate_dsmc_convergence.cpp)
-target_link_libraries(validate_dsmc PRIVATE shaker::kinetic shaker::coupling shaker::md shaker::core
+target_link_libraries(validate_dsmc PRIVATE shaker::kinetic shaker::coupling shaker::md shaker::core Threads::Threads
                       GSL::gsl GTest::gtest GTest::gtest_main shaker_warnings)
 gtest_discover_tests(validate_dsmc DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 3600)
 

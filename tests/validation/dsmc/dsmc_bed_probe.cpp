@@ -3,8 +3,11 @@
 // Not a test.
 //
 //   dsmc_bed_probe DT_PERIODS DZ CYCLES WARMUP SEED WEIGHT [GRAINS_PER_SIGMA2 = 3] [FIRST_LAYER = 0]
+//                  [PROFILE_FILE]
 //
 // FIRST_LAYER > 0 fixes the height of the layer on the plate (DsmcParams::first_layer_height).
+// PROFILE_FILE: also writes the volume fraction against height (0.05 sigma bins from -3 sigma,
+// averaged over 8 phases per cycle), two columns "z nu", for the profile figure of docs/dsmc.md.
 //
 // 25 x 25 sigma^2, the paper's forcing and grains, Boltzmann, whole-layer cells. Prints one line:
 // the knobs, grain-grain collisions per grain per cycle, grain-grain dissipation per grain per
@@ -15,6 +18,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "dsmc_validation_util.hpp"
 #include "kinetic/simulation.hpp"
@@ -33,6 +37,7 @@ int main(int argc, char** argv) {
   const double weight = std::atof(argv[6]);
   const double per_area = argc > 7 ? std::atof(argv[7]) : 3.0;
   const double first_layer = argc > 8 ? std::atof(argv[8]) : 0.0;
+  const char* profile_file = argc > 9 ? argv[9] : nullptr;
   const double w = 25.0;
   DsmcParams p;
   p.width_x = p.width_y = w;
@@ -55,9 +60,38 @@ int main(int argc, char** argv) {
   const double c0 = static_cast<double>(sim.counters().grain_collisions);
   const double d0 = sim.budget().dissipated_grain;
   double z = 0;
+  constexpr double kBin = 0.05, kBottom = -3.0;
+  constexpr int kBins = 1200, kPhases = 8;
+  std::vector<double> hist(kBins, 0.0);
   for (int c = 0; c < cycles; ++c) {
-    sim.advance_to(sim.time() + period);
-    for (const auto& q : sim.grains()) z += q.r.z();
+    const double t_end = sim.time() + period;  // as before the profile option: same stops, same run
+    if (profile_file) {  // the phases (k + 1) / 8 of this cycle (stops that split steps); the last
+                         // is the cycle's end
+      for (int k = 0; k + 1 < kPhases; ++k) {
+        sim.advance_to((warmup + c + (k + 1.0) / kPhases) * period);
+        for (const auto& q : sim.grains()) {
+          const int b = static_cast<int>(std::floor((q.r.z() - kBottom) / kBin));
+          if (b >= 0 && b < kBins) hist[static_cast<std::size_t>(b)] += 1.0;
+        }
+      }
+    }
+    sim.advance_to(t_end);
+    for (const auto& q : sim.grains()) {
+      z += q.r.z();
+      const int b = static_cast<int>(std::floor((q.r.z() - kBottom) / kBin));
+      if (profile_file && b >= 0 && b < kBins) hist[static_cast<std::size_t>(b)] += 1.0;
+    }
+  }
+  if (profile_file) {
+    std::FILE* f = std::fopen(profile_file, "w");
+    if (!f) {
+      std::fprintf(stderr, "error: %s: cannot write the profile\n", profile_file);
+      return 2;
+    }
+    const double to_nu = weight * (std::numbers::pi / 6.0) / (w * w * kBin * cycles * kPhases);
+    for (int b = 0; b < kBins; ++b)
+      std::fprintf(f, "%.3f %.6g\n", kBottom + (b + 0.5) * kBin, hist[static_cast<std::size_t>(b)] * to_nu);
+    std::fclose(f);
   }
   const double sims = static_cast<double>(n);
   std::printf("first_layer %g dt_periods %g dz %g weight %g seed %llu collisions %.6f dissipated %.5f z %.4f wall %.2f\n",

@@ -35,6 +35,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -44,7 +45,10 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <Eigen/Dense>
 
 #include "dsmc_validation_util.hpp"
 
@@ -84,7 +88,13 @@ struct Replica {
   double lambda = 0, tau = 0;  // densest 1-sigma slab at phase 0: mean free path, time (periods)
 };
 
-Replica run_bed(double dt_periods, double cell_height, int cycles, std::uint64_t seed) {
+// The bed of a sweep: grains on kWidth x kWidth and the grains per simulator.
+struct Bed {
+  double grains = kGrains;
+  double weight = 0.25;
+};
+
+Replica run_bed(const Bed& bed, double dt_periods, double cell_height, int cycles, std::uint64_t seed) {
   DsmcParams p;
   p.width_x = p.width_y = kWidth;
   p.height = 300.0;
@@ -94,9 +104,9 @@ Replica run_bed(double dt_periods, double cell_height, int cycles, std::uint64_t
   p.time_step = dt_periods * period;
   p.cell_height = cell_height;
   p.model = CollisionModel::boltzmann;
-  p.weight = weight();
+  p.weight = bed.weight;
   p.seed = seed;
-  const auto n = static_cast<std::size_t>(std::lround(kGrains / weight()));
+  const auto n = static_cast<std::size_t>(std::lround(bed.grains / bed.weight));
   const DsmcState s = validation::driven_bed_state(n, kWidth, seed);
   Simulation sim(p, s);
   sim.advance_to(kWarmupCycles * period);
@@ -118,12 +128,12 @@ Replica run_bed(double dt_periods, double cell_height, int cycles, std::uint64_t
   Replica r;
   const double sims = static_cast<double>(n);
   r.collisions = (static_cast<double>(sim.counters().grain_collisions) - c0) / sims / cycles;
-  r.dissipated = (sim.budget().dissipated_grain - d0) / kGrains / cycles;
+  r.dissipated = (sim.budget().dissipated_grain - d0) / bed.grains / cycles;
   r.z = zsum / sims / cycles;
   std::size_t kmax = 0;
   for (std::size_t k = 0; k < hist.size(); ++k)
     if (hist[k] > hist[kmax]) kmax = k;
-  const double dens = weight() * hist[kmax] / cycles / (kWidth * kWidth);
+  const double dens = bed.weight * hist[kmax] / cycles / (kWidth * kWidth);
   const double T = v2[kmax] / hist[kmax];
   r.lambda = 1.0 / (std::sqrt(2.0) * std::numbers::pi * dens);
   r.tau = 1.0 / (4.0 * std::sqrt(std::numbers::pi) * dens * std::sqrt(T)) / period;
@@ -132,19 +142,32 @@ Replica run_bed(double dt_periods, double cell_height, int cycles, std::uint64_t
 
 struct Point {
   double dt = 0, dz = 0;  // periods, sigma
+  double weight = 0;
   std::vector<Replica> reps;
   double x = 0, se = 0;   // mean collisions per grain per cycle and its replica standard error
   double z = 0, z_se = 0, diss = 0, diss_se = 0, lambda = 0, tau = 0;
 };
 
-Point run_point(double dt, double dz, int replicas, int cycles, std::uint64_t seed0) {
+Point run_point(const Bed& bed, double dt, double dz, int replicas, int cycles, std::uint64_t seed0) {
   Point pt;
   pt.dt = dt;
   pt.dz = dz;
+  pt.weight = bed.weight;
+  // The replicas are independent runs (own seed, own initial state): they run on all cores, and the
+  // result does not depend on how they are scheduled.
+  pt.reps.resize(static_cast<std::size_t>(replicas));
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int r; (r = next++) < replicas;)
+      pt.reps[static_cast<std::size_t>(r)] = run_bed(bed, dt, dz, cycles, seed0 + static_cast<std::uint64_t>(r));
+  };
+  const int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, replicas);
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(worker);
+  worker();
+  for (std::thread& th : pool) th.join();
   std::vector<double> x, z, d, l, t;
-  for (int r = 0; r < replicas; ++r) {
-    const Replica rep = run_bed(dt, dz, cycles, seed0 + static_cast<std::uint64_t>(r));
-    pt.reps.push_back(rep);
+  for (const Replica& rep : pt.reps) {
     x.push_back(rep.collisions);
     z.push_back(rep.z);
     d.push_back(rep.dissipated);
@@ -226,6 +249,70 @@ Fit power_fit(const std::vector<double>& h, const std::vector<double>& y, const 
     }
   f.p_se = 0.5 * (hi - lo);
   f.limit_se *= std::sqrt(s2);
+  return f;
+}
+
+// The cell-height error with the few-simulator term beside it: X(h, W) = X_inf + C h^p + D W / h,
+// over sweeps of h at two or more weights W (the few-simulator error is the Kac-process correlation
+// of the N_c ~ h / W simulators a layer holds, O(1 / N_c) at a fixed time step). Weighted least
+// squares (Eigen), linear in X_inf, C, D for fixed p; p profiled over [0.2, 5] as in power_fit.
+struct JointFit {
+  double limit = 0, C = 0, D = 0, D_se = 0, p = 0, p_se = 0, chi2 = 0, chi2_p2 = 0;
+  int dof = 0;
+};
+
+JointFit joint_fit(const std::vector<double>& h, const std::vector<double>& w, const std::vector<double>& y,
+                   const std::vector<double>& se) {
+  const auto m = static_cast<Eigen::Index>(h.size());
+  auto solve = [&](double p, Eigen::Vector3d& c, Eigen::Matrix3d& cov) {
+    Eigen::MatrixXd A(m, 3);
+    Eigen::VectorXd b(m);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      A(i, 0) = 1.0 / se[k];
+      A(i, 1) = std::pow(h[k], p) / se[k];
+      A(i, 2) = w[k] / h[k] / se[k];
+      b(i) = y[k] / se[k];
+    }
+    const Eigen::Matrix3d N = A.transpose() * A;
+    cov = N.inverse();
+    c = N.ldlt().solve(A.transpose() * b);
+    return (A * c - b).squaredNorm();
+  };
+  JointFit f;
+  f.dof = static_cast<int>(m) - 4;
+  std::vector<double> ps, chis;
+  Eigen::Vector3d best_c = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d best_cov = Eigen::Matrix3d::Zero();
+  f.chi2 = std::numeric_limits<double>::infinity();
+  for (double p = 0.2; p <= 5.0 + 1e-9; p += 0.001) {
+    Eigen::Vector3d c;
+    Eigen::Matrix3d cov;
+    const double chi2 = solve(p, c, cov);
+    ps.push_back(p);
+    chis.push_back(chi2);
+    if (chi2 < f.chi2) {
+      f.chi2 = chi2;
+      f.p = p;
+      best_c = c;
+      best_cov = cov;
+    }
+  }
+  const double s2 = std::max(1.0, f.dof > 0 ? f.chi2 / f.dof : 1.0);
+  double lo = ps.back(), hi = ps.front();
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (chis[i] <= f.chi2 + s2) {
+      lo = std::min(lo, ps[i]);
+      hi = std::max(hi, ps[i]);
+    }
+  f.p_se = 0.5 * (hi - lo);
+  f.limit = best_c(0);
+  f.C = best_c(1);
+  f.D = best_c(2);
+  f.D_se = std::sqrt(best_cov(2, 2) * s2);
+  Eigen::Vector3d c2;
+  Eigen::Matrix3d cov2;
+  f.chi2_p2 = solve(2.0, c2, cov2);
   return f;
 }
 
@@ -315,24 +402,25 @@ TEST(DsmcConvergence, TimeStepAndCellHeight) {
   const auto wall0 = std::chrono::steady_clock::now();
   const int replicas = 6, cycles = 200;
   const double dz_fixed = 0.5, m_fixed = 32.0;
+  const Bed bed{kGrains, weight()};
   // The shared point (dt = phi/32 periods, dz = 0.5) belongs to both sweeps.
   // DSMC_CONVERGENCE_SEED (default 0) shifts every seed: an independent repetition of the whole
   // measurement, to check that the orders scatter by their standard errors.
   const char* seed_env = std::getenv("DSMC_CONVERGENCE_SEED");
   const std::uint64_t shift = seed_env ? 100000 * std::strtoull(seed_env, nullptr, 10) : 0;
-  const Point shared = run_point(kPhi / m_fixed, dz_fixed, replicas, cycles, 1000 + shift);
+  const Point shared = run_point(bed, kPhi / m_fixed, dz_fixed, replicas, cycles, 1000 + shift);
   const double lambda = shared.lambda, tau = shared.tau;
   std::printf("shared point: %.5f +- %.5f collisions per grain per cycle, <z> = %.3f; densest slab: lambda = %.2f "
               "sigma, tau = %.3f periods\n", shared.x, shared.se, shared.z, lambda, tau);
   std::vector<Point> dts, dzs;
   std::uint64_t seed = 2000 + shift;
   for (double m : {4.0, 6.0, 8.0, 12.0, 16.0}) {
-    dts.push_back(run_point(kPhi / m, dz_fixed, replicas, cycles, seed));
+    dts.push_back(run_point(bed, kPhi / m, dz_fixed, replicas, cycles, seed));
     seed += 100;
   }
   dts.push_back(shared);
   for (double dz : {0.25, 0.7, 1.0, 1.4, 2.0}) {
-    dzs.push_back(run_point(kPhi / m_fixed, dz, replicas, cycles, seed));
+    dzs.push_back(run_point(bed, kPhi / m_fixed, dz, replicas, cycles, seed));
     seed += 100;
   }
   dzs.push_back(shared);
@@ -382,6 +470,75 @@ TEST(DsmcConvergence, TimeStepAndCellHeight) {
   EXPECT_LT(fc.p_se, 0.4);
   EXPECT_GT(fc.p, 0.7);
   EXPECT_LT(fc.p, 3.0);
+}
+
+// The cell height in a bed whose profile the layers resolve. The bed of TimeStepAndCellHeight
+// (3 grains per sigma^2) carries a narrow floating layer: its density peak (nu ~ 0.14, full width
+// at half maximum ~ 6 sigma, the tip curved on the scale of the mean free path, 0.86 sigma) is
+// resolved only by layers well below 1 sigma (peak nu 0.121, 0.132, 0.138, 0.139 at dz = 2, 1,
+// 0.25, 0.125 sigma; docs/dsmc_profiles.png), so over the affordable layers its cell-height error
+// is not yet asymptotic (order 1.49 +- 0.08 at weight 0.05; 1.59 +- 0.10 fitted jointly with the
+// few-simulator term over weights 1/4 and 0.05). With 2.5 grains per sigma^2 the floating layer
+// is a broad hump (peak nu ~ 0.057 at ~20 sigma, full width ~ 18 sigma, mean free path there
+// ~ 2 sigma) and 1.17 collisions per grain per cycle.
+// Sweep: dz = 0.35 ... 4 sigma (0.17 - 1.9 mean free paths) at dt = phi/32 periods, at two weights
+// (1/4 and 1/10), fitted jointly by X = X_inf + C dz^p + D W / dz (joint_fit): the few-simulator
+// term is measured, not assumed away, and p is the order of the cell-height error proper.
+// Expected: p = 2 (references above). Measured (docs/dsmc.md): 2.02 +- 0.15 (chi^2 23.2 / 12),
+// D = 0.009 +- 0.002 (seed set 1: 2.09 +- 0.17, chi^2 30.4 / 12); offline with 12 and 18 replicas at weights 0.05 and 1/4: 2.08 +- 0.10.
+// Asserted: the order is resolved (standard error < 0.3), consistent with 2 within 3 standard
+// errors, and above 1 by more than 3.
+TEST(DsmcConvergence, CellHeightResolvedBed) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double grains = 2.5 * kWidth * kWidth, dt = kPhi / 32.0;
+  const int cycles = 200;
+  const char* seed_env = std::getenv("DSMC_CONVERGENCE_SEED");
+  const std::uint64_t shift = seed_env ? 100000 * std::strtoull(seed_env, nullptr, 10) : 0;
+  struct Sweep {
+    double weight;
+    int replicas;
+  };
+  const Sweep sweeps[] = {{0.25, 8}, {0.1, 6}};
+  const double heights[] = {0.35, 0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0};
+  std::vector<Point> pts;
+  std::uint64_t seed = 30000 + shift;
+  for (const Sweep& sw : sweeps)
+    for (double dz : heights) {
+      pts.push_back(run_point(Bed{grains, sw.weight}, dt, dz, sw.replicas, cycles, seed));
+      seed += 100;
+    }
+  std::vector<double> h, w, y, se;
+  for (const Point& pt : pts) {
+    h.push_back(pt.dz);
+    w.push_back(pt.weight);
+    y.push_back(pt.x);
+    se.push_back(pt.se);
+  }
+  const JointFit f = joint_fit(h, w, y, se);
+  // the densest 1-sigma slab of the finest point at the smaller weight (the scale of the sweep)
+  const Point& ref = pts[std::size(heights)];
+  std::ofstream csv(report_path("dsmc_convergence_resolved.csv"));
+  csv << "weight,dt_periods,dz_sigma,dz_over_lambda,replicas,collisions_per_grain_cycle,se,few_simulator_term,"
+         "cell_height_error,z_mean,z_se,dissipated_per_grain_cycle,dissipated_se\n";
+  for (const Point& pt : pts) {
+    const double few = f.D * pt.weight / pt.dz;
+    std::printf("W = %.2f dz = %.2f sigma = %.3f lambda: %.5f +- %.5f, few-simulator term %+.5f, cell-height "
+                "error %+.5f\n", pt.weight, pt.dz, pt.dz / ref.lambda, pt.x, pt.se, few, pt.x - f.limit - few);
+    csv << pt.weight << "," << pt.dt << "," << pt.dz << "," << pt.dz / ref.lambda << "," << pt.reps.size() << ","
+        << pt.x << "," << pt.se << "," << few << "," << pt.x - f.limit - few << "," << pt.z << "," << pt.z_se << ","
+        << pt.diss << "," << pt.diss_se << "\n";
+  }
+  std::printf("cell height: order %.2f +- %.2f, limit %.5f, C %.5f, D %.5f +- %.5f, chi2 %.2f / %d dof "
+              "(p = 2: %.2f); densest slab lambda = %.2f sigma\n", f.p, f.p_se, f.limit, f.C, f.D, f.D_se, f.chi2,
+              f.dof, f.chi2_p2, ref.lambda);
+  csv << "fit,cell_height_joint,order," << f.p << ",se," << f.p_se << ",limit," << f.limit << ",C," << f.C << ",D,"
+      << f.D << "," << f.D_se << ",chi2/dof," << f.chi2 << "/" << f.dof << ",chi2_p2," << f.chi2_p2 << "\n";
+  csv << "scale,lambda_sigma," << ref.lambda << ",tau_periods," << ref.tau << ",cycles," << cycles << ",warmup,"
+      << kWarmupCycles << ",grains_per_sigma2,2.5\n";
+  std::printf("wall %.1f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+  EXPECT_LT(f.p_se, 0.3);
+  EXPECT_LT(std::fabs(f.p - 2.0), 3.0 * f.p_se);
+  EXPECT_GT(f.p - 1.0, 3.0 * f.p_se);
 }
 
 // Noise against simulators per cell: the Haff cooling time t0 fitted in single replicas of a
