@@ -397,7 +397,8 @@ void csv_point(std::ofstream& csv, const char* knob, const Point& pt, double sca
 // step's collision phase, docs/dsmc.md), the rest the pre-asymptotic range. The asserts follow
 // from these statistics: the time-step order is resolved (standard error < 0.4), exceeds 1 by
 // more than 2 standard errors and 2 by less than 3; the cell-height order is held by the guard
-// (0.7, 3) with standard error < 0.4.
+// (0.7, 3) with standard error < 0.4. Second order itself is shown offline for the time step
+// (weight 0.05: 1.96 +- 0.09, docs/dsmc.md) and by CellHeightResolvedBed for the cell height.
 TEST(DsmcConvergence, TimeStepAndCellHeight) {
   const auto wall0 = std::chrono::steady_clock::now();
   const int replicas = 6, cycles = 200;
