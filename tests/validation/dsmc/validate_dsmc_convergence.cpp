@@ -252,17 +252,20 @@ Fit power_fit(const std::vector<double>& h, const std::vector<double>& y, const 
   return f;
 }
 
-// The cell-height error with the few-simulator term beside it: X(h, W) = X_inf + C h^p + D W / h,
-// over sweeps of h at two or more weights W (the few-simulator error is the Kac-process correlation
-// of the N_c ~ h / W simulators a layer holds, O(1 / N_c) at a fixed time step). Weighted least
-// squares (Eigen), linear in X_inf, C, D for fixed p; p profiled over [0.2, 5] as in power_fit.
+// A knob's error with the few-simulator term beside it, over sweeps of the knob h at two or more
+// weights W: X(h, W) = X_inf + C h^p + D f(h, W). The few-simulator error is the Kac-process
+// correlation of the N_c ~ dz / W simulators a layer holds, built up over a step: about
+// dt W / dz, so f = W / h for the layer height (dt fixed) and f = W h for the time step (dz
+// fixed). Weighted least squares (Eigen), linear in X_inf, C, D for fixed p; p profiled over
+// [0.2, 5] as in power_fit.
+enum class FewTerm { per_height, times_step };
 struct JointFit {
   double limit = 0, C = 0, D = 0, D_se = 0, p = 0, p_se = 0, chi2 = 0, chi2_p2 = 0;
   int dof = 0;
 };
 
 JointFit joint_fit(const std::vector<double>& h, const std::vector<double>& w, const std::vector<double>& y,
-                   const std::vector<double>& se) {
+                   const std::vector<double>& se, FewTerm few) {
   const auto m = static_cast<Eigen::Index>(h.size());
   auto solve = [&](double p, Eigen::Vector3d& c, Eigen::Matrix3d& cov) {
     Eigen::MatrixXd A(m, 3);
@@ -271,7 +274,7 @@ JointFit joint_fit(const std::vector<double>& h, const std::vector<double>& w, c
       const auto k = static_cast<std::size_t>(i);
       A(i, 0) = 1.0 / se[k];
       A(i, 1) = std::pow(h[k], p) / se[k];
-      A(i, 2) = w[k] / h[k] / se[k];
+      A(i, 2) = (few == FewTerm::per_height ? w[k] / h[k] : w[k] * h[k]) / se[k];
       b(i) = y[k] / se[k];
     }
     const Eigen::Matrix3d N = A.transpose() * A;
@@ -397,8 +400,11 @@ void csv_point(std::ofstream& csv, const char* knob, const Point& pt, double sca
 // step's collision phase, docs/dsmc.md), the rest the pre-asymptotic range. The asserts follow
 // from these statistics: the time-step order is resolved (standard error < 0.4), exceeds 1 by
 // more than 2 standard errors and 2 by less than 3; the cell-height order is held by the guard
-// (0.7, 3) with standard error < 0.4. Second order itself is shown offline for the time step
-// (weight 0.05: 1.96 +- 0.09, docs/dsmc.md) and by CellHeightResolvedBed for the cell height.
+// (0.7, 3) with standard error < 0.4. A second time-step sweep at 0.4 of the weight, fitted
+// jointly with the first by X = X_inf + C dt^p + E W dt (joint_fit), removes the few-simulator
+// part: measured 1.96 +- 0.10 (chi^2 7.7 / 8; E = -0.07 +- 0.09), asserted resolved (standard
+// error < 0.3), within 3 standard errors of 2 and above 1 by more than 3. (Offline at weight
+// 0.05: 1.96 +- 0.09.) The cell-height order 2 is shown by CellHeightResolvedBed.
 TEST(DsmcConvergence, TimeStepAndCellHeight) {
   const auto wall0 = std::chrono::steady_clock::now();
   const int replicas = 6, cycles = 200;
@@ -426,6 +432,15 @@ TEST(DsmcConvergence, TimeStepAndCellHeight) {
   }
   dzs.push_back(shared);
   std::sort(dzs.begin(), dzs.end(), [](const Point& a, const Point& b) { return a.dz > b.dz; });
+  // The time step once more at 0.4 of the weight: with both sweeps the few-simulator term (about
+  // E W dt at the fixed layer height) is fitted beside C dt^p, and p is the order of the
+  // splitting proper.
+  const Bed fine{kGrains, 0.4 * weight()};
+  std::vector<Point> dts_fine;
+  for (double m : {4.0, 6.0, 8.0, 12.0, 16.0, 32.0}) {
+    dts_fine.push_back(run_point(fine, kPhi / m, dz_fixed, replicas, cycles, seed));
+    seed += 100;
+  }
   auto series = [](const std::vector<Point>& pts, bool time, std::vector<double>& h, std::vector<double>& y,
                    std::vector<double>& se) {
     for (const Point& pt : pts) {
@@ -448,15 +463,33 @@ TEST(DsmcConvergence, TimeStepAndCellHeight) {
               ft.limit_se, ft.chi2, ft.dof);
   std::printf("cell height: order %.2f +- %.2f, limit %.5f +- %.5f, chi2 %.2f / %d dof\n", fc.p, fc.p_se, fc.limit,
               fc.limit_se, fc.chi2, fc.dof);
+  std::vector<double> jh, jw, jy, js;
+  for (const std::vector<Point>* sweep : {&dts, &dts_fine})
+    for (const Point& pt : *sweep) {
+      jh.push_back(pt.dt);
+      jw.push_back(pt.weight);
+      jy.push_back(pt.x);
+      js.push_back(pt.se);
+    }
+  const JointFit fj = joint_fit(jh, jw, jy, js, FewTerm::times_step);
+  for (const Point& pt : dts_fine)
+    std::printf("W = %.2f dt = %.4f periods = %.3f tau: %.5f +- %.5f\n", pt.weight, pt.dt, pt.dt / tau, pt.x, pt.se);
+  std::printf("time step, weights %.2f and %.2f jointly: order %.2f +- %.2f, limit %.5f, C %.4f, E %.4f +- %.4f, "
+              "chi2 %.2f / %d dof (p = 2: %.2f)\n", weight(), fine.weight, fj.p, fj.p_se, fj.limit, fj.C, fj.D,
+              fj.D_se, fj.chi2, fj.dof, fj.chi2_p2);
   std::ofstream csv(report_path("dsmc_convergence.csv"));
   csv << "knob,dt_periods,dz_sigma,value_over_scale,replicas,collisions_per_grain_cycle,se,error_vs_fitted_limit,"
          "z_mean,z_se,dissipated_per_grain_cycle,dissipated_se\n";
   for (const Point& pt : dts) csv_point(csv, "time_step", pt, pt.dt / tau, ft);
   for (const Point& pt : dzs) csv_point(csv, "cell_height", pt, pt.dz / lambda, fc);
+  for (const Point& pt : dts_fine) csv_point(csv, "time_step_fine_weight", pt, pt.dt / tau, ft);
   csv << "fit,time_step,order," << ft.p << ",se," << ft.p_se << ",limit," << ft.limit << "," << ft.limit_se
       << ",chi2/dof," << ft.chi2 << "/" << ft.dof << "\n";
   csv << "fit,cell_height,order," << fc.p << ",se," << fc.p_se << ",limit," << fc.limit << "," << fc.limit_se
       << ",chi2/dof," << fc.chi2 << "/" << fc.dof << "\n";
+  csv << "fit,time_step_joint,order," << fj.p << ",se," << fj.p_se << ",limit," << fj.limit << ",C," << fj.C
+      << ",E," << fj.D << "," << fj.D_se << ",chi2/dof," << fj.chi2 << "/" << fj.dof << ",chi2_p2," << fj.chi2_p2
+      << ",fine_weight," << fine.weight << "\n";
   csv << "scale,tau_periods," << tau << ",lambda_sigma," << lambda << ",cycles," << cycles << ",warmup,"
       << kWarmupCycles << ",weight," << weight() << "\n";
   std::vector<double> tx, cx;
@@ -468,6 +501,9 @@ TEST(DsmcConvergence, TimeStepAndCellHeight) {
   EXPECT_LT(ft.p_se, 0.4);
   EXPECT_GT(ft.p - 1.0, 2.0 * ft.p_se);
   EXPECT_LT(ft.p - 2.0, 3.0 * ft.p_se);
+  EXPECT_LT(fj.p_se, 0.3);
+  EXPECT_LT(std::fabs(fj.p - 2.0), 3.0 * fj.p_se);
+  EXPECT_GT(fj.p - 1.0, 3.0 * fj.p_se);
   EXPECT_LT(fc.p_se, 0.4);
   EXPECT_GT(fc.p, 0.7);
   EXPECT_LT(fc.p, 3.0);
@@ -515,7 +551,7 @@ TEST(DsmcConvergence, CellHeightResolvedBed) {
     y.push_back(pt.x);
     se.push_back(pt.se);
   }
-  const JointFit f = joint_fit(h, w, y, se);
+  const JointFit f = joint_fit(h, w, y, se, FewTerm::per_height);
   // the densest 1-sigma slab of the finest point at the smaller weight (the scale of the sweep)
   const Point& ref = pts[std::size(heights)];
   std::ofstream csv(report_path("dsmc_convergence_resolved.csv"));
