@@ -389,6 +389,34 @@ void csv_point(std::ofstream& csv, const char* knob, const Point& pt, double sca
 
 }  // namespace
 
+// The fit itself: on exact data X = 1.2 - 0.003 h^1.7 + D f(h, W) over the sweeps of the tests it
+// returns the order, the limit and D to round-off (the p grid is 0.001) and chi^2 ~ 0; with
+// noise of a known standard error, p stays within 3 of its reported standard errors.
+TEST(DsmcConvergence, JointFitRecoversAKnownOrder) {
+  for (FewTerm few : {FewTerm::per_height, FewTerm::times_step}) {
+    std::vector<double> h, w, y, se;
+    for (double weight : {0.25, 0.1})
+      for (double x : {0.35, 0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0}) {
+        h.push_back(x);
+        w.push_back(weight);
+        const double term = few == FewTerm::per_height ? weight / x : weight * x;
+        y.push_back(1.2 - 0.003 * std::pow(x, 1.7) + 0.01 * term);
+        se.push_back(1e-3);
+      }
+    const JointFit exact = joint_fit(h, w, y, se, few);
+    EXPECT_NEAR(exact.p, 1.7, 1e-9);
+    EXPECT_NEAR(exact.limit, 1.2, 1e-9);
+    EXPECT_NEAR(exact.D, 0.01, 1e-9);
+    EXPECT_LT(exact.chi2, 1e-12);
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> noise(0.0, 1e-3);
+    for (double& v : y) v += noise(rng);
+    const JointFit noisy = joint_fit(h, w, y, se, few);
+    EXPECT_LT(std::fabs(noisy.p - 1.7), 3.0 * noisy.p_se);
+    EXPECT_GT(noisy.p_se, 0.0);
+  }
+}
+
 // Expected: order 2 in both knobs (theory above). Measured (docs/dsmc.md), two independent
 // repetitions (DSMC_CONVERGENCE_SEED = 0, 1): time step 1.66 +- 0.17 and 1.65 +- 0.10 (merged
 // 1.64 +- 0.10; chi^2 with p fixed to 2: 13.5 on 4 dof), layer height 1.66 +- 0.11 and
