@@ -45,14 +45,14 @@ if(SHAKER_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
-# Version string from git (falls back to the project version outside a checkout).
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} OUTPUT_VARIABLE SHAKER_GIT_VERSION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SHAKER_GIT_VERSION)
-  set(SHAKER_GIT_VERSION "unknown")
-endif()
-set(SHAKER_VERSION_STRING "${PROJECT_VERSION}+${SHAKER_GIT_VERSION}")
+# Version string from git (falls back to the project version outside a checkout), refreshed at
+# every build: cmake/version_header.cmake writes it into a generated header for core/version.cpp.
+set(SHAKER_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/shaker_version_string.hpp)
+add_custom_target(shaker_version_header
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${SHAKER_VERSION_HEADER}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/version_header.cmake
+  BYPRODUCTS ${SHAKER_VERSION_HEADER}
+  COMMENT "version string from git")
 
 add_subdirectory(core)
 add_subdirectory(md)

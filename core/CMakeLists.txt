@@ -13,7 +13,8 @@ add_library(shaker_core
 )
 add_library(shaker::core ALIAS shaker_core)
 target_include_directories(shaker_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(shaker_core PRIVATE SHAKER_VERSION_STRING="${SHAKER_VERSION_STRING}")
+add_dependencies(shaker_core shaker_version_header)  # the version header is refreshed first
+target_include_directories(shaker_core PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(shaker_core
   PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus
   PRIVATE shaker_warnings GSL::gsl hdf5::hdf5)
