@@ -23,6 +23,11 @@ expect_status 0 "help" -- "$SHAKER" --help
 grep -q "shaker run SCENE.toml" out.txt && ok || bad "help text"
 expect_status 0 "version" -- "$SHAKER" --version
 grep -qE "^shaker [0-9]+\.[0-9]+" out.txt && ok || bad "version text"
+# In a checkout the version names the commit that was built (refreshed at build time, not at
+# configure time); "-dirty" may differ if files changed since the build, so only the commit counts.
+if head=$(git -C "$SRC" describe --always --tags 2>/dev/null); then
+  grep -q "+$head" out.txt && ok || bad "version names the checked-out commit $head ($(cat out.txt))"
+fi
 for c in run check resume; do expect_status 0 "$c --help" -- "$SHAKER" $c --help; done
 expect_status 2 "no arguments" -- "$SHAKER"
 expect_status 2 "unknown command" -- "$SHAKER" chek x.toml
