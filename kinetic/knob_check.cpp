@@ -83,9 +83,10 @@ KnobReport check_knobs(const DsmcParams& p, double grains) {
                                p.cell_height));
   }
   if (r.simulators_per_cell < 2.0)
+    // (dsmc.weight, the other remedy, is fixed at 1 in scenes for now: scene_check.cpp)
     r.warnings.push_back(fmt("about %.3g simulators per cell (in the densest region): collision "
-                             "sampling is noisy and pairs repeat; use larger cells or a smaller "
-                             "dsmc.weight", r.simulators_per_cell));
+                             "sampling is noisy and pairs repeat; use larger cells (dsmc.cell_height, "
+                             "dsmc.cell_width)", r.simulators_per_cell));
   return r;
 }
 
