@@ -63,24 +63,24 @@ int main(int argc, char** argv) {
   constexpr double kBin = 0.05, kBottom = -3.0;
   constexpr int kBins = 1200, kPhases = 8;
   std::vector<double> hist(kBins, 0.0);
+  auto add_profile = [&] {
+    for (const auto& q : sim.grains()) {
+      const int b = static_cast<int>(std::floor((q.r.z() - kBottom) / kBin));
+      if (b >= 0 && b < kBins) hist[static_cast<std::size_t>(b)] += 1.0;
+    }
+  };
   for (int c = 0; c < cycles; ++c) {
     const double t_end = sim.time() + period;  // as before the profile option: same stops, same run
     if (profile_file) {  // the phases (k + 1) / 8 of this cycle (stops that split steps); the last
                          // is the cycle's end
       for (int k = 0; k + 1 < kPhases; ++k) {
         sim.advance_to((warmup + c + (k + 1.0) / kPhases) * period);
-        for (const auto& q : sim.grains()) {
-          const int b = static_cast<int>(std::floor((q.r.z() - kBottom) / kBin));
-          if (b >= 0 && b < kBins) hist[static_cast<std::size_t>(b)] += 1.0;
-        }
+        add_profile();
       }
     }
     sim.advance_to(t_end);
-    for (const auto& q : sim.grains()) {
-      z += q.r.z();
-      const int b = static_cast<int>(std::floor((q.r.z() - kBottom) / kBin));
-      if (profile_file && b >= 0 && b < kBins) hist[static_cast<std::size_t>(b)] += 1.0;
-    }
+    for (const auto& q : sim.grains()) z += q.r.z();
+    if (profile_file) add_profile();
   }
   if (profile_file) {
     std::FILE* f = std::fopen(profile_file, "w");

@@ -185,120 +185,48 @@ Point run_point(const Bed& bed, double dt, double dz, int replicas, int cycles, 
   return pt;
 }
 
-struct Fit {
-  double limit = 0, C = 0, p = 0, p_se = 0, limit_se = 0, chi2 = 0;
+// Weighted least squares of y on k columns basis(p, i, j) (row i, column j), linear in the k
+// coefficients for a fixed p, with p profiled over [0.2, 5] in steps of 0.001 (Eigen). The
+// standard error of p comes from chi^2(p) <= chi^2_min + s^2, s^2 = max(1, chi^2_min / dof),
+// dof = rows - k - 1; the coefficients' covariance is scaled by s^2 likewise.
+struct ProfiledFit {
+  double p = 0, p_se = 0, chi2 = 0, chi2_p2 = 0;  // chi2_p2: chi^2 with p fixed to 2
   int dof = 0;
+  Eigen::VectorXd c;    // coefficients at the best p
+  Eigen::MatrixXd cov;  // their covariance, scaled by s^2
 };
 
-// Weighted linear least squares of y = a + C h^p for fixed p; returns chi^2.
-double linear_fit(const std::vector<double>& h, const std::vector<double>& y, const std::vector<double>& se,
-                  double p, double& a, double& C, double& a_se) {
-  double S = 0, Sx = 0, Sy = 0, Sxx = 0, Sxy = 0;
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    const double w = 1.0 / (se[i] * se[i]), x = std::pow(h[i], p);
-    S += w;
-    Sx += w * x;
-    Sy += w * y[i];
-    Sxx += w * x * x;
-    Sxy += w * x * y[i];
-  }
-  const double det = S * Sxx - Sx * Sx;
-  a = (Sxx * Sy - Sx * Sxy) / det;
-  C = (S * Sxy - Sx * Sy) / det;
-  a_se = std::sqrt(Sxx / det);
-  double chi2 = 0;
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    const double r = (y[i] - a - C * std::pow(h[i], p)) / se[i];
-    chi2 += r * r;
-  }
-  return chi2;
-}
-
-// X(h) = X_inf + C h^p with X_inf, C, p free: chi^2 profiled over p in [0.2, 5].
-Fit power_fit(const std::vector<double>& h, const std::vector<double>& y, const std::vector<double>& se) {
-  Fit f;
-  f.dof = static_cast<int>(h.size()) - 3;
-  std::vector<double> ps, chis;
-  double best = std::numeric_limits<double>::infinity();
-  for (double p = 0.2; p <= 5.0 + 1e-9; p += 0.001) {
-    double a, C, a_se;
-    const double chi2 = linear_fit(h, y, se, p, a, C, a_se);
-    ps.push_back(p);
-    chis.push_back(chi2);
-    if (chi2 < best) {
-      best = chi2;
-      f.p = p;
-      f.limit = a;
-      f.C = C;
-      f.limit_se = a_se;
-    }
-  }
-  f.chi2 = best;
-  // chi^2 = chi^2_min + s^2, s^2 = max(1, chi^2_min / dof): the 1-sigma interval of p.
-  const double s2 = std::max(1.0, f.dof > 0 ? best / f.dof : 1.0);
-  double lo = ps.front(), hi = ps.back();
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    if (chis[i] <= best + s2) {
-      lo = ps[i];
-      break;
-    }
-  for (std::size_t i = ps.size(); i-- > 0;)
-    if (chis[i] <= best + s2) {
-      hi = ps[i];
-      break;
-    }
-  f.p_se = 0.5 * (hi - lo);
-  f.limit_se *= std::sqrt(s2);
-  return f;
-}
-
-// A knob's error with the few-simulator term beside it, over sweeps of the knob h at two or more
-// weights W: X(h, W) = X_inf + C h^p + D f(h, W). The few-simulator error is the Kac-process
-// correlation of the N_c ~ dz / W simulators a layer holds, built up over a step: about
-// dt W / dz, so f = W / h for the layer height (dt fixed) and f = W h for the time step (dz
-// fixed). Weighted least squares (Eigen), linear in X_inf, C, D for fixed p; p profiled over
-// [0.2, 5] as in power_fit.
-enum class FewTerm { per_height, times_step };
-struct JointFit {
-  double limit = 0, C = 0, D = 0, D_se = 0, p = 0, p_se = 0, chi2 = 0, chi2_p2 = 0;
-  int dof = 0;
-};
-
-JointFit joint_fit(const std::vector<double>& h, const std::vector<double>& w, const std::vector<double>& y,
-                   const std::vector<double>& se, FewTerm few) {
-  const auto m = static_cast<Eigen::Index>(h.size());
-  auto solve = [&](double p, Eigen::Vector3d& c, Eigen::Matrix3d& cov) {
-    Eigen::MatrixXd A(m, 3);
+template <class Basis>
+ProfiledFit profiled_fit(const std::vector<double>& y, const std::vector<double>& se, int k, Basis basis) {
+  const auto m = static_cast<Eigen::Index>(y.size());
+  auto solve = [&](double p, Eigen::VectorXd& c, Eigen::MatrixXd& cov) {
+    Eigen::MatrixXd A(m, k);
     Eigen::VectorXd b(m);
     for (Eigen::Index i = 0; i < m; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      A(i, 0) = 1.0 / se[k];
-      A(i, 1) = std::pow(h[k], p) / se[k];
-      A(i, 2) = (few == FewTerm::per_height ? w[k] / h[k] : w[k] * h[k]) / se[k];
-      b(i) = y[k] / se[k];
+      const auto r = static_cast<std::size_t>(i);
+      for (int j = 0; j < k; ++j) A(i, j) = basis(p, r, j) / se[r];
+      b(i) = y[r] / se[r];
     }
-    const Eigen::Matrix3d N = A.transpose() * A;
+    const Eigen::MatrixXd N = A.transpose() * A;
     cov = N.inverse();
     c = N.ldlt().solve(A.transpose() * b);
     return (A * c - b).squaredNorm();
   };
-  JointFit f;
-  f.dof = static_cast<int>(m) - 4;
-  std::vector<double> ps, chis;
-  Eigen::Vector3d best_c = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d best_cov = Eigen::Matrix3d::Zero();
+  ProfiledFit f;
+  f.dof = static_cast<int>(m) - k - 1;
   f.chi2 = std::numeric_limits<double>::infinity();
+  std::vector<double> ps, chis;
   for (double p = 0.2; p <= 5.0 + 1e-9; p += 0.001) {
-    Eigen::Vector3d c;
-    Eigen::Matrix3d cov;
+    Eigen::VectorXd c;
+    Eigen::MatrixXd cov;
     const double chi2 = solve(p, c, cov);
     ps.push_back(p);
     chis.push_back(chi2);
     if (chi2 < f.chi2) {
       f.chi2 = chi2;
       f.p = p;
-      best_c = c;
-      best_cov = cov;
+      f.c = c;
+      f.cov = cov;
     }
   }
   const double s2 = std::max(1.0, f.dof > 0 ? f.chi2 / f.dof : 1.0);
@@ -309,13 +237,62 @@ JointFit joint_fit(const std::vector<double>& h, const std::vector<double>& w, c
       hi = std::max(hi, ps[i]);
     }
   f.p_se = 0.5 * (hi - lo);
-  f.limit = best_c(0);
-  f.C = best_c(1);
-  f.D = best_c(2);
-  f.D_se = std::sqrt(best_cov(2, 2) * s2);
-  Eigen::Vector3d c2;
-  Eigen::Matrix3d cov2;
+  f.cov *= s2;
+  Eigen::VectorXd c2;
+  Eigen::MatrixXd cov2;
   f.chi2_p2 = solve(2.0, c2, cov2);
+  return f;
+}
+
+struct Fit {
+  double limit = 0, C = 0, p = 0, p_se = 0, limit_se = 0, chi2 = 0;
+  int dof = 0;
+};
+
+// X(h) = X_inf + C h^p with X_inf, C, p free.
+Fit power_fit(const std::vector<double>& h, const std::vector<double>& y, const std::vector<double>& se) {
+  const ProfiledFit pf = profiled_fit(y, se, 2, [&](double p, std::size_t i, int j) {
+    return j == 0 ? 1.0 : std::pow(h[i], p);
+  });
+  Fit f;
+  f.p = pf.p;
+  f.p_se = pf.p_se;
+  f.chi2 = pf.chi2;
+  f.dof = pf.dof;
+  f.limit = pf.c(0);
+  f.C = pf.c(1);
+  f.limit_se = std::sqrt(pf.cov(0, 0));
+  return f;
+}
+
+// A knob's error with the few-simulator term beside it, over sweeps of the knob h at two or more
+// weights W: X(h, W) = X_inf + C h^p + D f(h, W). The few-simulator error is the Kac-process
+// correlation of the N_c ~ dz / W simulators a layer holds, built up over a step: about
+// dt W / dz, so f = W / h for the layer height (dt fixed) and f = W h for the time step (dz
+// fixed).
+enum class FewTerm { per_height, times_step };
+struct JointFit {
+  double limit = 0, C = 0, D = 0, D_se = 0, p = 0, p_se = 0, chi2 = 0, chi2_p2 = 0;
+  int dof = 0;
+};
+
+JointFit joint_fit(const std::vector<double>& h, const std::vector<double>& w, const std::vector<double>& y,
+                   const std::vector<double>& se, FewTerm few) {
+  const ProfiledFit pf = profiled_fit(y, se, 3, [&](double p, std::size_t i, int j) {
+    if (j == 0) return 1.0;
+    if (j == 1) return std::pow(h[i], p);
+    return few == FewTerm::per_height ? w[i] / h[i] : w[i] * h[i];
+  });
+  JointFit f;
+  f.p = pf.p;
+  f.p_se = pf.p_se;
+  f.chi2 = pf.chi2;
+  f.chi2_p2 = pf.chi2_p2;
+  f.dof = pf.dof;
+  f.limit = pf.c(0);
+  f.C = pf.c(1);
+  f.D = pf.c(2);
+  f.D_se = std::sqrt(pf.cov(2, 2));
   return f;
 }
 
@@ -389,10 +366,23 @@ void csv_point(std::ofstream& csv, const char* knob, const Point& pt, double sca
 
 }  // namespace
 
-// The fit itself: on exact data X = 1.2 - 0.003 h^1.7 + D f(h, W) over the sweeps of the tests it
-// returns the order, the limit and D to round-off (the p grid is 0.001) and chi^2 ~ 0; with
+// The fits themselves: on exact data X = 1.2 - 0.003 h^1.7 (+ D f(h, W)) over the sweeps of the tests they
+// return the order, the limit and C or D to round-off (the p grid is 0.001) and chi^2 ~ 0; with
 // noise of a known standard error, p stays within 3 of its reported standard errors.
 TEST(DsmcConvergence, JointFitRecoversAKnownOrder) {
+  {  // the plain power fit likewise, on one sweep without the few-simulator term
+    std::vector<double> h, y, se;
+    for (double x : {0.35, 0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0}) {
+      h.push_back(x);
+      y.push_back(1.2 - 0.003 * std::pow(x, 1.7));
+      se.push_back(1e-3);
+    }
+    const Fit exact = power_fit(h, y, se);
+    EXPECT_NEAR(exact.p, 1.7, 1e-9);
+    EXPECT_NEAR(exact.limit, 1.2, 1e-9);
+    EXPECT_NEAR(exact.C, -0.003, 1e-9);
+    EXPECT_LT(exact.chi2, 1e-12);
+  }
   for (FewTerm few : {FewTerm::per_height, FewTerm::times_step}) {
     std::vector<double> h, w, y, se;
     for (double weight : {0.25, 0.1})
