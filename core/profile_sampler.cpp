@@ -1,6 +1,7 @@
 // Slab/phase profiles, block error bars and c_x histograms (method and error in the header).
 #include "core/profile_sampler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -102,31 +103,60 @@ CellFields fields(const Cell& c) {
   return f;
 }
 
-// Standard error of the weighted mean of independent block estimates (header comment).
+// Standard error of the weighted mean of independent batch estimates, and the sums behind the
+// lag-1 autocorrelation of consecutive batches (header comment). Batches are added in time
+// order; a batch without a value breaks the chain of consecutive pairs.
 class WeightedSE {
  public:
   void add(double value, double w) {
-    if (!std::isfinite(value) || !(w > 0.0)) return;
-    v_.push_back(value);
-    w_.push_back(w);
+    const bool ok = std::isfinite(value) && w > 0.0;
+    v_.push_back(ok ? value : kNaN);
+    w_.push_back(ok ? w : 0.0);
   }
-  double error() const {
-    if (v_.size() < 2) return kNaN;
-    double W = 0.0, W2 = 0.0, S = 0.0;
+  double mean() const {
+    double W = 0.0, S = 0.0;
     for (std::size_t i = 0; i < v_.size(); ++i) {
+      if (!(w_[i] > 0.0)) continue;
       W += w_[i];
-      W2 += w_[i] * w_[i];
       S += w_[i] * v_[i];
     }
-    const double mean = S / W;
+    return W > 0.0 ? S / W : kNaN;
+  }
+  double error() const {
+    double W = 0.0, W2 = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < v_.size(); ++i) {
+      if (!(w_[i] > 0.0)) continue;
+      W += w_[i];
+      W2 += w_[i] * w_[i];
+      ++n;
+    }
+    if (n < 2) return kNaN;
+    const double m = mean();
     double num = 0.0;
     for (std::size_t i = 0; i < v_.size(); ++i) {
-      const double d = v_[i] - mean;
+      if (!(w_[i] > 0.0)) continue;
+      const double d = v_[i] - m;
       num += w_[i] * w_[i] * d * d;
     }
     const double den = W * W - W2;
     if (!(den > 0.0)) return kNaN;
     return std::sqrt(num / den);
+  }
+  // Adds sum d_b d_{b+1} over consecutive pairs, sum d_b^2 over the batches (d = deviation from
+  // the weighted mean) and the number of pairs to c1, c0 and pairs: pooled, rho = c1 / c0.
+  void add_lag1(double& c1, double& c0, double& pairs) const {
+    const double m = mean();
+    if (!std::isfinite(m)) return;
+    for (std::size_t i = 0; i < v_.size(); ++i) {
+      if (!(w_[i] > 0.0)) continue;
+      const double d = v_[i] - m;
+      c0 += d * d;
+      if (i + 1 < v_.size() && w_[i + 1] > 0.0) {
+        c1 += d * (v_[i + 1] - m);
+        pairs += 1.0;
+      }
+    }
   }
 
  private:
@@ -335,6 +365,28 @@ Profiles ProfileSampler::finish() const {
   p.vdf_counts.assign(nf * static_cast<std::size_t>(nc), 0);
   const double nu_unit = std::numbers::pi / 6.0 / (grid_.area * grid_.bin_height);
 
+  // Batches for the error bars: runs of 2^level consecutive blocks, the longest runs that still
+  // leave kMinBatches batches (all blocks as they are when there are fewer).
+  std::vector<const Block*> order;
+  for (const auto& [label, b] : blocks_) order.push_back(&b);
+  int level = 0;
+  while ((order.size() + (std::size_t{2} << level) - 1) / (std::size_t{2} << level) >= kMinBatches) ++level;
+  const std::size_t span = std::size_t{1} << level;
+  std::vector<Block> batches;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    if (i % span == 0)
+      batches.push_back(Block{std::vector<std::uint64_t>(static_cast<std::size_t>(np), 0), std::vector<Cell>(nf)});
+    Block& t = batches.back();
+    for (std::size_t ph = 0; ph < static_cast<std::size_t>(np); ++ph) t.snapshots[ph] += order[i]->snapshots[ph];
+    for (std::size_t c = 0; c < nf; ++c) combine(t.cells[c], order[i]->cells[c]);
+  }
+  p.err_batch_blocks = static_cast<int>(span);
+  p.err_batches = static_cast<int>(batches.size());
+  // Per field, phase and slab the batch estimates; the lag-1 sums are pooled over phases.
+  constexpr int kFields = 6;  // nu, T, Tx, Tz, gamma3, gamma4 (the order of Profiles::err_rho)
+  std::vector<WeightedSE> se(static_cast<std::size_t>(kFields) * nf);
+  std::vector<double> c1(static_cast<std::size_t>(kFields * nz), 0.0), c0(c1), pairs(c1);
+
   for (int ph = 0; ph < np; ++ph) {
     double snaps = 0.0;
     for (const auto& [label, b] : blocks_)
@@ -351,26 +403,21 @@ Profiles ProfileSampler::finish() const {
       p.gamma3[idx] = f.g3;
       p.gamma4[idx] = f.g4;
 
-      WeightedSE e_nu, e_T, e_Tx, e_Tz, e_g3, e_g4;
-      for (const auto& [label, b] : blocks_) {
+      WeightedSE* e = &se[static_cast<std::size_t>(kFields) * idx];
+      for (const Block& b : batches) {
         const double s_b = static_cast<double>(b.snapshots[static_cast<std::size_t>(ph)]);
         const Cell& c = b.cells[idx];
-        if (s_b > 0.0) e_nu.add(c.n / s_b * nu_unit, s_b);
-        if (c.n >= kMinBlockGrains) {
-          const CellFields fb = fields(c);
-          e_T.add(fb.T, c.n);
-          e_Tx.add(fb.Tx, c.n);
-          e_Tz.add(fb.Tz, c.n);
-          e_g3.add(fb.g3, c.n);
-          e_g4.add(fb.g4, c.n);
-        }
+        e[0].add(s_b > 0.0 ? c.n / s_b * nu_unit : kNaN, s_b);
+        const CellFields fb = c.n >= kMinBlockGrains ? fields(c) : CellFields{};
+        e[1].add(fb.T, c.n);
+        e[2].add(fb.Tx, c.n);
+        e[3].add(fb.Tz, c.n);
+        e[4].add(fb.g3, c.n);
+        e[5].add(fb.g4, c.n);
       }
-      p.nu_err[idx] = e_nu.error();
-      p.T_err[idx] = e_T.error();
-      p.Tx_err[idx] = e_Tx.error();
-      p.Tz_err[idx] = e_Tz.error();
-      p.gamma3_err[idx] = e_g3.error();
-      p.gamma4_err[idx] = e_g4.error();
+      for (int q = 0; q < kFields; ++q)
+        e[q].add_lag1(c1[static_cast<std::size_t>(q * nz + k)], c0[static_cast<std::size_t>(q * nz + k)],
+                      pairs[static_cast<std::size_t>(q * nz + k)]);
 
       if (std::isfinite(f.Tx) && f.Tx > 0.0) {
         const double s = std::sqrt(2.0 * f.Tx);
@@ -378,6 +425,33 @@ Profiles ProfileSampler::finish() const {
         rebin_onto_c(hists_[2 * idx], total.x.mean, s, nc, grid_.c_max, out);
         rebin_onto_c(hists_[2 * idx + 1], total.y.mean, s, nc, grid_.c_max, out);
       }
+    }
+  }
+  // Batches that are still correlated: the AR(1) factor sqrt((1 + rho) / (1 - rho)) from the
+  // lag-1 autocorrelation of consecutive batches, pooled over the phases and the slabs within
+  // kRhoSlabs (which share the layer's slow fluctuations), applied where it is significant
+  // (raw rho > 3 / sqrt(pairs), three standard errors of rho for uncorrelated batches), at most
+  // kRhoMax.
+  p.err_rho.assign(static_cast<std::size_t>(kFields * nz), kNaN);
+  std::vector<double>* errs[kFields] = {&p.nu_err, &p.T_err, &p.Tx_err, &p.Tz_err, &p.gamma3_err, &p.gamma4_err};
+  for (int q = 0; q < kFields; ++q) {
+    for (int k = 0; k < nz; ++k) {
+      double s1 = 0.0, s0 = 0.0, sp = 0.0;
+      for (int j = std::max(0, k - kRhoSlabs); j <= std::min(nz - 1, k + kRhoSlabs); ++j) {
+        const std::size_t qj = static_cast<std::size_t>(q * nz + j);
+        s1 += c1[qj];
+        s0 += c0[qj];
+        sp += pairs[qj];
+      }
+      const double raw = s0 > 0.0 && sp > 0.0 ? s1 / s0 : kNaN;
+      const double rho = std::min(raw, kRhoMax);
+      const bool correlated = std::isfinite(raw) && raw > 3.0 / std::sqrt(sp);
+      const double factor = correlated ? std::sqrt((1.0 + rho) / (1.0 - rho)) : 1.0;
+      for (int ph = 0; ph < np; ++ph) {
+        const std::size_t idx = static_cast<std::size_t>(ph) * static_cast<std::size_t>(nz) + static_cast<std::size_t>(k);
+        (*errs[q])[idx] = se[static_cast<std::size_t>(kFields) * idx + static_cast<std::size_t>(q)].error() * factor;
+      }
+      p.err_rho[static_cast<std::size_t>(q * nz + k)] = rho;
     }
   }
   return p;

@@ -16,18 +16,28 @@
 // and replicas), for vx and vy, and mean and M2 for vz. This has no cancellation problem for any
 // mean flow (unlike raw power sums) and merging is exact up to round-off.
 //
-// Error bars: each field is also evaluated per block (blocks are the `block` labels given to
-// add_snapshot, i.e. groups of cycles). With block values theta_b and weights w_b (snapshots at
-// that phase for nu, grains in the slab for the other fields), the error is the standard error of
-// the weighted mean of independent estimates with variance proportional to 1/w_b:
-//   err^2 = sum_b w_b^2 (theta_b - thetabar)^2 / (W^2 - sum_b w_b^2),  W = sum_b w_b,
+// Error bars: blocks (the `block` labels given to add_snapshot, i.e. groups of cycles, in label
+// order) are joined into batches of 2^k consecutive blocks, k the largest that leaves at least
+// kMinBatches batches (k = 0 with fewer blocks). Each field is evaluated per batch; with batch
+// values theta_b and weights w_b (snapshots at that phase for nu, grains in the slab for the
+// other fields) the plain error is the standard error of the weighted mean of independent
+// estimates with variance proportional to 1/w_b:
+//   se^2 = sum_b w_b^2 (theta_b - thetabar)^2 / (W^2 - sum_b w_b^2),  W = sum_b w_b,
 //   thetabar = sum_b w_b theta_b / W,
-// which for equal weights is exactly std(theta_b)/sqrt(n_blocks) (std with n_blocks - 1).
-// A block enters nu's error if it has a snapshot at that phase, and the other fields' errors if it
+// which for equal weights is exactly std(theta_b)/sqrt(n_batches) (std with n_batches - 1).
+// The dense layer's fluctuations outlive short batches, so consecutive batches are correlated:
+// rho, the lag-1 autocorrelation of consecutive batch values (each series about its own mean),
+// is pooled over the phases and the slabs within kRhoSlabs, and where it is significant
+// (rho > 3 / sqrt(pairs pooled)) the error is se sqrt((1 + rho) / (1 - rho)) (the AR(1) factor,
+// rho at most kRhoMax); otherwise se. rho is reported in err_rho. On an AR(1) series over 10
+// batches this restores about 0.75 of the true variance (0.46 without it; the estimate of rho
+// from 10 batches is biased low); on the default scene it halves the gap between the error bars
+// and the seed-to-seed scatter in the dense layer (docs/output.md).
+// A batch enters nu's error if it has a snapshot at that phase, and the other fields' errors if it
 // holds at least kMinBlockGrains grains in that slab and phase (and, for gamma3/gamma4, a nonzero
-// spread). Fewer than 2 such blocks: err = NaN. A field with no (or too few) samples is NaN:
+// spread). Fewer than 2 such batches: err = NaN. A field with no (or too few) samples is NaN:
 // nu with no snapshot at that phase; T, Tx, Tz with fewer than 2 grains; gamma3/gamma4 also when
-// M2 = 0. In sparse slabs (a few grains per block) the error bars are only rough.
+// M2 = 0. In sparse slabs (a few grains per batch) the error bars are only rough.
 //
 // VDF (histograms of c_x on nc bins over [-c_max, c_max]): c_x needs the pooled mean and Tx,
 // which are only known at the end, and the samples cannot be stored. Method: a self-adjusting
@@ -89,6 +99,11 @@ struct Profiles {
   std::vector<double> z, phase;  // bin centres; phases are filled in by the caller
   std::vector<double> nu, T, Tx, Tz, gamma3, gamma4;
   std::vector<double> nu_err, T_err, Tx_err, Tz_err, gamma3_err, gamma4_err;
+  // How the errors were made (header): batches of err_batch_blocks consecutive blocks, and the
+  // lag-1 autocorrelation of consecutive batches behind each field's AR(1) factor, [6][nz] in
+  // the order nu, T, Tx, Tz, gamma3, gamma4 (NaN where no error).
+  int err_batches = 0, err_batch_blocks = 1;
+  std::vector<double> err_rho;
   std::vector<double> c_edges;                 // [nc+1]
   std::vector<std::uint64_t> vdf_counts;       // [nphases][nz][nc]
 };
@@ -120,7 +135,10 @@ struct Hist {  // self-adjusting fine histogram of one velocity component (see t
 
 class ProfileSampler {
  public:
-  static constexpr int kMinBlockGrains = 2;       // grains a block needs to enter an error bar
+  static constexpr int kMinBlockGrains = 2;       // grains a batch needs to enter an error bar
+  static constexpr std::size_t kMinBatches = 10;  // blocks are joined into batches while this many remain
+  static constexpr int kRhoSlabs = 2;             // slabs either side pooled into a slab's rho
+  static constexpr double kRhoMax = 0.9;          // largest rho used (an error factor of 4.4)
   static constexpr double kMaxSpeed = 1048576.0;  // 2^20 sqrt(g sigma): larger |v_i| is skipped
 
   // Throws std::invalid_argument on a grid with nz, nphases, nc, vdf_fine_bins < 1 (fine bins

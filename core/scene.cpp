@@ -412,7 +412,10 @@ Scene read_table(const toml::table& root, const std::string& file,
     s.run.sample_cycles = r.integer("sample_cycles", s.run.sample_cycles, 1, 100'000'000);
     s.run.duration = r.number("duration", s.run.duration, 0.0, 1e9, false, false, "0 <= value (mean free times)");
     s.run.checkpoint_every = r.integer("checkpoint_every", s.run.checkpoint_every, 0, 100'000'000);
-    s.run.block_cycles = r.integer("block_cycles", s.run.block_cycles, 1, 100'000'000);
+    s.run.block_cycles = r.integer("block_cycles", s.run.block_cycles, 0, 100'000'000);
+    // 0: one-cycle blocks, or longer ones for long runs so that at most 128 are kept (each holds
+    // every slab and phase's moments); the error bars join them into batches anyway.
+    if (s.run.block_cycles == 0) s.run.block_cycles = std::max<std::int64_t>(1, s.run.sample_cycles / 128);
     r.finish();
   }
   {
@@ -495,6 +498,8 @@ Scene read_table(const toml::table& root, const std::string& file,
                           "value > 0 (sigma above the plate's mean position)");
     b.exchange_interval = r.number("exchange_interval", b.exchange_interval, 0.0, 1e3, true, false,
                                    "value > 0 (plate periods)");
+    b.cross_cell_width = r.number("cross_cell_width", b.cross_cell_width, 0.0, 1e7, false, false,
+                                  "0 <= value (sigma; 0 = whole layers)");
     r.finish();
   }
   check_scene_consistency(s, d);
@@ -625,7 +630,8 @@ std::string to_toml(const Scene& s) {
                                   {"weight", k.weight}});
   root.insert("hybrid", toml::table{{"band_bottom", s.hybrid.band_bottom},
                                     {"band_top", s.hybrid.band_top},
-                                    {"exchange_interval", s.hybrid.exchange_interval}});
+                                    {"exchange_interval", s.hybrid.exchange_interval},
+                                    {"cross_cell_width", s.hybrid.cross_cell_width}});
   const HydroSection& h = s.hydro;
   root.insert("hydro", toml::table{{"backend", to_string(h.backend)},
                                    {"linear_solver", to_string(h.linear_solver)},

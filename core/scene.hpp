@@ -49,7 +49,7 @@ struct RunSection {
   std::int64_t sample_cycles = 40;
   double duration = 0.0;        // periodic_cube: in initial mean free times
   std::int64_t checkpoint_every = 10;
-  std::int64_t block_cycles = 4;  // cycles per block for the error bars (batch means)
+  std::int64_t block_cycles = 0;  // cycles per block for the error bars (0: 1, or sample_cycles / 128)
 };
 
 struct SamplingSection {
@@ -128,6 +128,7 @@ struct HybridSection {
   double band_bottom = 35.0;       // sigma: a DSMC grain below this is handed to the MD
   double band_top = 45.0;          // sigma: an MD grain above this is handed to the DSMC
   double exchange_interval = 0.1;  // plate periods between handovers
+  double cross_cell_width = 5.0;   // sigma: lateral side of the band's cross-collision cells (0 = whole layers)
 };
 
 const char* to_string(DsmcSection::Collision v);

@@ -153,6 +153,7 @@ struct HybridSolver {
     p.dsmc = dsmc_params(s, dsmc_knobs(s));
     p.band_bottom = s.hybrid.band_bottom;
     p.band_top = s.hybrid.band_top;
+    p.cross_cell_width = s.hybrid.cross_cell_width;
     p.exchange_interval = s.hybrid.exchange_interval * 2.0 * std::numbers::pi / p.md.plate.omega;
     return p;
   }
@@ -391,6 +392,12 @@ class Run {
       w.write("/profiles/Tz_err", p.Tz_err, d2);
       w.write("/profiles/gamma3_err", p.gamma3_err, d2);
       w.write("/profiles/gamma4_err", p.gamma4_err, d2);
+      // How the errors were made (docs/output.md): batch length and count, and each field's
+      // lag-1 autocorrelation of consecutive batches behind its AR(1) factor.
+      w.write("/profiles/err_rho", p.err_rho, {6, nz});
+      w.attribute("/profiles", "err_rho_fields", "nu T Tx Tz gamma3 gamma4");
+      w.attribute("/profiles", "err_batch_cycles", static_cast<std::int64_t>(p.err_batch_blocks * scene_.run.block_cycles));
+      w.attribute("/profiles", "err_batches", static_cast<std::int64_t>(p.err_batches));
       // (z, v) histograms: counts of grains per phase, slab and velocity bin over all sampled cycles.
       const std::vector<std::size_t> d3{np, nz, static_cast<std::size_t>(phase_space_.nv)};
       w.write("/phase_space/v_edges", phase_space_.v_edges());

@@ -22,6 +22,8 @@ void validate(const HybridParams& p) {
     throw std::invalid_argument("hybrid: band_top must lie above band_bottom");
   if (!(p.exchange_interval > 0.0) || !std::isfinite(p.exchange_interval))
     throw std::invalid_argument("hybrid: exchange_interval must be > 0");
+  if (!(p.cross_cell_width >= 0.0) || !std::isfinite(p.cross_cell_width))
+    throw std::invalid_argument("hybrid: cross_cell_width must be finite and >= 0");
   if (p.md.geometry != md::Geometry::vibrated_bed)
     throw std::invalid_argument("hybrid: only the vibrated bed has a dense layer and a gas above it");
 }
@@ -90,41 +92,56 @@ HybridState split_initial(const HybridParams& p, const md::MDState& all) {
   return s;
 }
 
-// Layers of height h across the periodic box (volume W_x W_y h); candidates come at the majorant
-// rate n_a n_b pi g_max / V (first at u / rate, then every 1 / rate, re-evaluated when g_max
-// grows) and are accepted with probability |v_ij| / g_max; g_max = 2 R with R the radius of a ball
-// around the layer's mean velocity holding all its velocities, enlarged after each collision.
+// Cells of height h and lateral sides dx, dy (whole layers when cross_cell_width = 0; otherwise
+// an integer number of columns per box side, the nearest to cross_cell_width); candidates come at
+// the majorant rate n_a n_b pi g_max / V (first at u / rate, then every 1 / rate, re-evaluated
+// when g_max grows) and are accepted with probability |v_ij| / g_max; g_max = 2 R with R the
+// radius of a ball around the cell's mean velocity holding all its velocities, enlarged after
+// each collision. Every cross pair of a cell collides at its Boltzmann rate, whatever the cell's
+// size, so smaller cells only make the collisions more local (and each cell's sample smaller).
 double cross_collide(const HybridParams& p, double dt, double z_lo, double z_hi, std::vector<GrainState>& a,
                      std::vector<GrainState>& b, kinetic::Rng& rng, BandCounters& band,
                      const std::function<void(double)>& observer) {
   const double h = band_layer_height(p);
-  const auto layer_of = [&](double z) { return static_cast<std::int64_t>(std::floor(z / h)); };
-  // (layer, population, index), sorted: each layer's MD grains, then its DSMC grains, in a fixed
+  const auto columns = [&](double w) {
+    if (!(p.cross_cell_width > 0.0)) return std::int64_t{1};
+    return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::min(std::round(w / p.cross_cell_width), 1e6)));
+  };
+  const std::int64_t nx = columns(p.md.width_x), ny = columns(p.md.width_y);
+  const double dx = p.md.width_x / static_cast<double>(nx), dy = p.md.width_y / static_cast<double>(ny);
+  const auto column_of = [](double x, double d, std::int64_t n) {
+    return std::clamp(static_cast<std::int64_t>(std::floor(x / d)), std::int64_t{0}, n - 1);
+  };
+  const auto cell_of = [&](const Vec3& r) {
+    const std::int64_t layer = static_cast<std::int64_t>(std::floor(r.z() / h));
+    return (layer * ny + column_of(r.y(), dy, ny)) * nx + column_of(r.x(), dx, nx);
+  };
+  // (cell, population, index), sorted: each cell's MD grains, then its DSMC grains, in a fixed
   // order (so the random stream is used in a fixed order).
   struct Entry {
-    std::int64_t layer;
+    std::int64_t cell;
     int pop;
     std::size_t k;
     bool operator<(const Entry& o) const {
-      return layer != o.layer ? layer < o.layer : pop != o.pop ? pop < o.pop : k < o.k;
+      return cell != o.cell ? cell < o.cell : pop != o.pop ? pop < o.pop : k < o.k;
     }
   };
   std::vector<Entry> entries;
   for (std::size_t k = 0; k < a.size(); ++k)
-    if (a[k].r.z() >= z_lo && a[k].r.z() < z_hi) entries.push_back({layer_of(a[k].r.z()), 0, k});
+    if (a[k].r.z() >= z_lo && a[k].r.z() < z_hi) entries.push_back({cell_of(a[k].r), 0, k});
   for (std::size_t k = 0; k < b.size(); ++k)
-    if (b[k].r.z() >= z_lo && b[k].r.z() < z_hi) entries.push_back({layer_of(b[k].r.z()), 1, k});
+    if (b[k].r.z() >= z_lo && b[k].r.z() < z_hi) entries.push_back({cell_of(b[k].r), 1, k});
   std::sort(entries.begin(), entries.end());
   const CollisionParams& cp = p.md.collision;
   const bool rough = cp.rough();
-  const double volume = p.md.width_x * p.md.width_y * h;
+  const double volume = dx * dy * h;
   double dissipated = 0.0;
   std::vector<std::size_t> ia, ib;
   for (std::size_t e0 = 0; e0 < entries.size();) {
     std::size_t e1 = e0;
     ia.clear();
     ib.clear();
-    for (; e1 < entries.size() && entries[e1].layer == entries[e0].layer; ++e1)
+    for (; e1 < entries.size() && entries[e1].cell == entries[e0].cell; ++e1)
       (entries[e1].pop == 0 ? ia : ib).push_back(entries[e1].k);
     e0 = e1;
     if (ia.empty() || ib.empty()) continue;

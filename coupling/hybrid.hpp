@@ -12,8 +12,8 @@
 //
 // Collisions between grains of different owners: each solver collides only its own grains, so
 // at every exchange time the band adds the MD-DSMC collisions of the interval just ended, sampled
-// like the DSMC's Boltzmann collisions (whole horizontal layers of the DSMC's cell height, the
-// |v12| pi sigma^2 / V rate of each cross pair, a provable majorant, the contact normal drawn with
+// like the DSMC's Boltzmann collisions (cells of the DSMC's cell height and cross_cell_width wide,
+// the |v12| pi sigma^2 / V rate of each cross pair, a provable majorant, the contact normal drawn with
 // the |v12 . n| kernel, core's Walton rule), before the handovers. What remains approximate is
 // measured against pure MD in docs/hybrid.md.
 #pragma once
@@ -36,6 +36,10 @@ struct HybridParams {
   double band_bottom = 35.0;       // internal units (sigma above the plate's mean position)
   double band_top = 45.0;
   double exchange_interval = 0.1;  // internal time units
+  // Lateral side of the band's cross-collision cells (sigma; an integer number per box side, as
+  // the DSMC's columns); 0 = whole layers. Local cells let the cross collisions follow lateral
+  // structure (the frictional layer's convection, docs/hybrid.md).
+  double cross_cell_width = 5.0;
 };
 
 // The height of the band's collision layers: the DSMC's cell height.
@@ -79,7 +83,7 @@ struct HybridState {
 HybridState split_initial(const HybridParams& p, const md::MDState& all);
 
 // The MD-DSMC collisions of an interval dt between grains a (MD) and b (DSMC), both at the same
-// time, in the layers between heights z_lo and z_hi: each cross pair in a layer of volume V
+// time, in the cells between heights z_lo and z_hi: each cross pair in a cell of volume V
 // collides at the Boltzmann rate pi sigma^2 |v_ij| / V. Velocities and spins are updated in
 // place; returns the energy dissipated. (The band calls it at every exchange; public for tests.)
 double cross_collide(const HybridParams& p, double dt, double z_lo, double z_hi, std::vector<GrainState>& a,

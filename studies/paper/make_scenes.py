@@ -85,7 +85,7 @@ frequency = {f:.2f}
 transient_cycles = 50
 sample_cycles = 40
 checkpoint_every = 10
-block_cycles = 4
+block_cycles = 1
 
 [sampling]
 bin_height = 1.0

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <numbers>
@@ -515,6 +516,62 @@ TEST(ProfileSampler, RawRestoreRoundTrip) {
 }
 
 // --- periodic cube -------------------------------------------------------------------------------
+
+// Error bars of a correlated series. Each cycle (one block) puts n_t = 100 + round(10 x_t) grains
+// in each of 5 slabs, x_t an AR(1) process (x_t = phi x_{t-1} + sqrt(1 - phi^2) e_t, unit
+// variance, started stationary). The true variance of the C-cycle mean of n is
+//   100 V_C,  V_C = [(1 + phi)/(1 - phi) - 2 phi (1 - phi^C) / (C (1 - phi)^2)] / C
+// (plus 1/12 / C from the rounding, included). With C = 40 cycles the sampler makes 10 batches of
+// 4 cycles; for phi = 0.7 their plain batch-means variance has the expectation
+// (V_4 - V_40) / (9 V_40) = 0.46 of the truth (exact for this process). The AR(1) factor of the
+// header multiplies it by (1 + rho) / (1 - rho) with rho the batches' lag-1 autocorrelation, 0.41
+// here, estimated from 10 batches, which biases it low by about (1 + 3 rho) / 10 (Marriott & Pope
+// 1954): the first-order expectation is then 0.68, measured 0.75 +- 0.065 over R = 200 replicas.
+// Asserted: above 0.55 (the plain batch means, 0.46 +- 0.033 over the replicas, fail it) and
+// below 1.1. Uncorrelated counts (phi = 0): each ratio scatters by sqrt(2 / 9), 3.3% for the mean,
+// and the significance test lets a chance correlation through in a few replicas (more often than
+// in a real bed: the 5 slabs carry the same series, so the pooled pairs overstate the independent
+// ones), an upward bias measured at 1.065 +- 0.040; asserted within [0.9, 1.15].
+TEST(ProfileSampler, CorrelatedBatchesWidenTheErrorBar) {
+  const int C = 40, R = 200, nz = 5;
+  for (const double phi : {0.7, 0.0}) {
+    auto rng = make_rng(phi > 0.0 ? 77 : 78);
+    const double var_c = ((1.0 + phi) / (1.0 - phi) - 2.0 * phi * (1.0 - std::pow(phi, C)) / (C * (1.0 - phi) * (1.0 - phi))) / C;
+    const double truth = 100.0 * var_c + 1.0 / 12.0 / C;  // variance of the mean count
+    double sum = 0.0, sum2 = 0.0;
+    for (int r = 0; r < R; ++r) {
+      ProfileGrid g;
+      g.nz = nz;
+      g.nphases = 1;
+      g.area = std::numbers::pi / 6.0;  // nu = grains in a unit-height slab
+      ProfileSampler s(g);
+      double x = gsl_ran_gaussian(rng.get(), 1.0);
+      for (int t = 0; t < C; ++t) {
+        x = phi * x + std::sqrt(1.0 - phi * phi) * gsl_ran_gaussian(rng.get(), 1.0);
+        const int n = 100 + static_cast<int>(std::lround(10.0 * x));
+        GrainList gl;
+        for (int k = 0; k < nz; ++k)
+          for (int i = 0; i < n; ++i) gl.push_back(grain(k + 0.5, 0.0, 0.0, 0.0));
+        s.add_snapshot(0, t, gl);
+      }
+      const Profiles p = s.finish();
+      ASSERT_EQ(p.err_batches, 10);
+      ASSERT_EQ(p.err_batch_blocks, 4);
+      const double ratio = p.nu_err[2] * p.nu_err[2] / truth;
+      sum += ratio;
+      sum2 += ratio * ratio;
+    }
+    const double mean = sum / R, se = std::sqrt((sum2 / R - mean * mean) / R);
+    std::printf("phi %.1f: mean err^2 / true variance %.3f +- %.3f\n", phi, mean, se);
+    if (phi > 0.0) {
+      EXPECT_GT(mean, 0.55) << "correlated: mean err^2 / true variance " << mean << " +- " << se;
+      EXPECT_LT(mean, 1.1) << "correlated: mean err^2 / true variance " << mean << " +- " << se;
+    } else {
+      EXPECT_GT(mean, 0.9) << "uncorrelated: " << mean << " +- " << se;
+      EXPECT_LT(mean, 1.15) << "uncorrelated: " << mean << " +- " << se;
+    }
+  }
+}
 
 TEST(CubeMoments, ExactSmallCase) {
   // Two grains with peculiar velocities +-(1, 0, 0) about a flow (5, 5, 5): C = 1, T = 1/3,

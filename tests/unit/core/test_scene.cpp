@@ -137,6 +137,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"block longer than sampling", "run.block_cycles", "10", "run.block_cycles", "longer than the sampling"},
         BadCase{"zero band bottom", "hybrid.band_bottom", "0", "hybrid.band_bottom", "value > 0"},
         BadCase{"negative exchange interval", "hybrid.exchange_interval", "-0.1", "hybrid.exchange_interval", "value > 0"},
+        BadCase{"negative cross cell width", "hybrid.cross_cell_width", "-1", "hybrid.cross_cell_width", "0 <= value"},
         BadCase{"unknown hybrid key", "hybrid.band_botom", "30", "hybrid.band_botom", "did you mean \"hybrid.band_bottom\""},
         BadCase{"duration with bed", "run.duration", "5.0", "run.duration", "periodic_cube"},
         BadCase{"bad dsmc collision", "dsmc.collision", "\"enskg\"", "dsmc.collision", "did you mean \"enskog\""},
@@ -177,6 +178,7 @@ TEST(Scene, HybridBandRules) {
   EXPECT_DOUBLE_EQ(ok.hybrid.band_bottom, 35.0);
   EXPECT_DOUBLE_EQ(ok.hybrid.band_top, 45.0);
   EXPECT_DOUBLE_EQ(ok.hybrid.exchange_interval, 0.1);
+  EXPECT_DOUBLE_EQ(ok.hybrid.cross_cell_width, 5.0);
   EXPECT_EQ(to_toml(parse_scene(to_toml(ok), "resolved.toml")), to_toml(ok));
   EXPECT_TRUE(errors_of(kBase, {{"hybrid.band_top", "20"}}).empty());  // mode md: not checked
   auto first = [](const std::vector<Diagnostic>& d) { return d.empty() ? Diagnostic{} : d.front(); };

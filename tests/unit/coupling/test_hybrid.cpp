@@ -3,6 +3,7 @@
 // together closes to round-off, and a run restarted from export_state() continues identically.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -46,6 +47,7 @@ struct HybridCase {
     p.dsmc = dsmc_params(scene, dsmc_knobs(scene));
     p.band_bottom = scene.hybrid.band_bottom;
     p.band_top = scene.hybrid.band_top;
+    p.cross_cell_width = scene.hybrid.cross_cell_width;
     period = 2.0 * std::numbers::pi / p.md.plate.omega;
     p.exchange_interval = scene.hybrid.exchange_interval * period;
   }
@@ -86,8 +88,9 @@ TEST(Hybrid, HandsGrainsOverBothWaysAndConservesThem) {
     // its handover was refused, which is counted).
     const hybrid::HybridState st = sim.export_state();
     for (const GrainState& g : st.md.grains) EXPECT_LE(g.r.z(), u.p.band_top);
-    if (c.band.refused == 0)
-      for (const GrainState& g : st.dsmc.grains) EXPECT_GE(g.r.z(), u.p.band_bottom);
+    std::uint64_t below = 0;
+    for (const GrainState& g : st.dsmc.grains) below += g.r.z() < u.p.band_bottom ? 1 : 0;
+    EXPECT_LE(below, c.band.refused);
     // The MD's grains never overlap (the MD refuses an overlapping start; checked here anyway).
     for (std::size_t a = 0; a < st.md.grains.size(); ++a)
       for (std::size_t b = a + 1; b < st.md.grains.size(); ++b) {
@@ -153,35 +156,50 @@ TEST(Hybrid, RejectsInconsistentStates) {
   EXPECT_THROW(hybrid::Simulation(q, u.initial()), std::invalid_argument);
 }
 
-// The band's MD-DSMC collisions happen at the Boltzmann rate: in one layer of volume V holding
+// The band's MD-DSMC collisions happen at the Boltzmann rate: in one cell of volume V holding
 // n_a and n_b grains, sum over cross pairs of pi |v_ij| / V per unit time. Two counter-streaming
-// populations (|v_ij| = 2 for every pair before any collision) in one layer, dt chosen for
-// mu = 2 expected collisions per trial; over 4000 trials the mean count has a standard error of
-// sqrt(mu / 4000) = 0.022 (Poisson). The trials' earlier collisions change at most 4 of 2000
-// velocities, a bias below 0.2% of mu. Asserted within 4 standard errors.
-TEST(Hybrid, CrossCollisionsAtTheBoltzmannRate) {
+// populations (|v_ij| = 2 for every pair before any collision) in one layer, placed at random;
+// each trial's expected count mu_k = sum over cells of n_a n_b 2 pi dt / V is computed here from
+// the placement (cells of the width the band rounds cross_cell_width to), dt chosen for about 2
+// collisions per trial. Over 4000 trials the total count is Poisson with mean sum mu_k, standard
+// error sqrt(sum mu_k) (about 1.1% of it); the trials' earlier collisions change at most 4 of 2000
+// velocities, a bias below 0.2%. Asserted within 4 standard errors, for whole layers and for two
+// lateral cell sizes.
+class CrossRate : public ::testing::TestWithParam<double> {};
+TEST_P(CrossRate, CrossCollisionsAtTheBoltzmannRate) {
   HybridCase u;
   u.p.md.collision.e0 = 1.0;  // elastic and smooth: the counts do not depend on the rule anyway
   u.p.md.collision.law = RestitutionLaw::constant;
   u.p.md.collision.mu = 0.0;
+  u.p.cross_cell_width = GetParam();
   const std::size_t n = 1000;
   const double h = hybrid::band_layer_height(u.p);
-  const double volume = u.p.md.width_x * u.p.md.width_y * h;
-  const double mu = 2.0;
-  const double dt = mu * volume / (static_cast<double>(n * n) * std::numbers::pi * 2.0);
+  const double wx = u.p.md.width_x, wy = u.p.md.width_y;
+  const int nx = GetParam() > 0.0 ? std::max(1, static_cast<int>(std::round(wx / GetParam()))) : 1;
+  const int ny = GetParam() > 0.0 ? std::max(1, static_cast<int>(std::round(wy / GetParam()))) : 1;
+  const double cell_volume = wx / nx * wy / ny * h;
+  const double dt = 2.0 * wx * wy * h / (static_cast<double>(n * n) * std::numbers::pi * 2.0);
   kinetic::Rng rng(kinetic::rng_state_from_seed(11));
   kinetic::Rng place(kinetic::rng_state_from_seed(12));
   const int trials = 4000;
   std::uint64_t total = 0;
-  double dissipated = 0.0;
+  double expected = 0.0, dissipated = 0.0;
   for (int k = 0; k < trials; ++k) {
     std::vector<GrainState> a(n), b(n);
+    std::vector<double> na(static_cast<std::size_t>(nx * ny), 0.0), nb(na);
+    const auto cell = [&](const Vec3& r) {
+      return static_cast<std::size_t>(std::min(static_cast<int>(r.y() / (wy / ny)), ny - 1) * nx +
+                                      std::min(static_cast<int>(r.x() / (wx / nx)), nx - 1));
+    };
     for (std::size_t i = 0; i < n; ++i) {
-      a[i].r = Vec3(place.uniform() * u.p.md.width_x, place.uniform() * u.p.md.width_y, 20.0 * h + 0.3 * h);
-      b[i].r = Vec3(place.uniform() * u.p.md.width_x, place.uniform() * u.p.md.width_y, 20.0 * h + 0.6 * h);
+      a[i].r = Vec3(place.uniform() * wx, place.uniform() * wy, 20.0 * h + 0.3 * h);
+      b[i].r = Vec3(place.uniform() * wx, place.uniform() * wy, 20.0 * h + 0.6 * h);
       a[i].v = Vec3(1.0, 0.0, 0.0);
       b[i].v = Vec3(-1.0, 0.0, 0.0);
+      na[cell(a[i].r)] += 1.0;
+      nb[cell(b[i].r)] += 1.0;
     }
+    for (std::size_t c = 0; c < na.size(); ++c) expected += na[c] * nb[c] * std::numbers::pi * 2.0 * dt / cell_volume;
     hybrid::BandCounters band;
     dissipated += hybrid::cross_collide(u.p, dt, 0.0, 1e9, a, b, rng, band, nullptr);
     total += band.cross_collisions;
@@ -195,9 +213,8 @@ TEST(Hybrid, CrossCollisionsAtTheBoltzmannRate) {
     ASSERT_LT(p.norm(), 1e-12);
     ASSERT_NEAR(e, 2.0 * static_cast<double>(n), 1e-9);
   }
-  const double mean = static_cast<double>(total) / trials;
-  const double se = std::sqrt(mu / trials);
-  EXPECT_NEAR(mean, mu, 4.0 * se) << "mean " << mean << " collisions per trial";
+  EXPECT_NEAR(static_cast<double>(total), expected, 4.0 * std::sqrt(expected))
+      << total << " collisions in " << trials << " trials, " << nx << " x " << ny << " columns";
   EXPECT_NEAR(dissipated, 0.0, 1e-9);
   // Outside [z_lo, z_hi) nothing collides.
   std::vector<GrainState> a(n), b(n);
@@ -209,4 +226,38 @@ TEST(Hybrid, CrossCollisionsAtTheBoltzmannRate) {
   hybrid::BandCounters band;
   hybrid::cross_collide(u.p, 100.0 * dt, 11.0, 1e9, a, b, rng, band, nullptr);
   EXPECT_EQ(band.cross_collisions, 0u);
+}
+INSTANTIATE_TEST_SUITE_P(CellWidths, CrossRate, ::testing::Values(0.0, 5.0, 2.5));
+
+// Local cells keep the cross collisions local: with the MD grains in the box's left half and the
+// DSMC grains in its right half (10 sigma wide, cells of 5 sigma) none collide, while whole layers
+// (the same grains) collide them at the Boltzmann rate (about 2 expected here, so some do with
+// probability 1 - exp(-2 x 50 trials)).
+TEST(Hybrid, LocalCrossCellsCollideOnlyNeighbours) {
+  HybridCase u;
+  const std::size_t n = 200;
+  const double h = hybrid::band_layer_height(u.p);
+  const double dt = 2.0 * u.p.md.width_x * u.p.md.width_y * h / (static_cast<double>(n * n) * std::numbers::pi * 2.0);
+  kinetic::Rng place(kinetic::rng_state_from_seed(3));
+  for (const double width : {5.0, 0.0}) {
+    u.p.cross_cell_width = width;
+    kinetic::Rng rng(kinetic::rng_state_from_seed(4));
+    std::uint64_t total = 0;
+    for (int k = 0; k < 50; ++k) {
+      std::vector<GrainState> a(n), b(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        a[i].r = Vec3(place.uniform() * 4.9, place.uniform() * 10.0, 20.4 * h);
+        b[i].r = Vec3(5.05 + place.uniform() * 4.9, place.uniform() * 10.0, 20.4 * h);
+        a[i].v = Vec3(1.0, 0.0, 0.0);
+        b[i].v = Vec3(-1.0, 0.0, 0.0);
+      }
+      hybrid::BandCounters band;
+      hybrid::cross_collide(u.p, dt, 0.0, 1e9, a, b, rng, band, nullptr);
+      total += band.cross_collisions;
+    }
+    if (width > 0.0)
+      EXPECT_EQ(total, 0u);
+    else
+      EXPECT_GT(total, 50u);  // about 100 expected (Poisson, sd 10)
+  }
 }
