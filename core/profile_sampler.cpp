@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace shaker {
 
@@ -103,64 +104,45 @@ CellFields fields(const Cell& c) {
   return f;
 }
 
-// Standard error of the weighted mean of independent batch estimates, and the sums behind the
-// lag-1 autocorrelation of consecutive batches (header comment). Batches are added in time
-// order; a batch without a value breaks the chain of consecutive pairs.
-class WeightedSE {
+// Delete-one-batch jackknife of a pooled estimator (header comment): the estimates theta_(-b)
+// from all batches but b, added in batch order (NaN where undefined, which also breaks the chain
+// of consecutive pairs), give the standard error and the lag-1 sums of the pseudo-values.
+class Jackknife {
  public:
-  void add(double value, double w) {
-    const bool ok = std::isfinite(value) && w > 0.0;
-    v_.push_back(ok ? value : kNaN);
-    w_.push_back(ok ? w : 0.0);
-  }
-  double mean() const {
-    double W = 0.0, S = 0.0;
-    for (std::size_t i = 0; i < v_.size(); ++i) {
-      if (!(w_[i] > 0.0)) continue;
-      W += w_[i];
-      S += w_[i] * v_[i];
-    }
-    return W > 0.0 ? S / W : kNaN;
-  }
+  void add(double theta_minus_b) { t_.push_back(std::isfinite(theta_minus_b) ? theta_minus_b : kNaN); }
   double error() const {
-    double W = 0.0, W2 = 0.0;
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < v_.size(); ++i) {
-      if (!(w_[i] > 0.0)) continue;
-      W += w_[i];
-      W2 += w_[i] * w_[i];
-      ++n;
-    }
+    const auto [m, n] = mean();
     if (n < 2) return kNaN;
-    const double m = mean();
-    double num = 0.0;
-    for (std::size_t i = 0; i < v_.size(); ++i) {
-      if (!(w_[i] > 0.0)) continue;
-      const double d = v_[i] - m;
-      num += w_[i] * w_[i] * d * d;
-    }
-    const double den = W * W - W2;
-    if (!(den > 0.0)) return kNaN;
-    return std::sqrt(num / den);
+    double ss = 0.0;
+    for (const double t : t_)
+      if (std::isfinite(t)) ss += (t - m) * (t - m);
+    return std::sqrt((n - 1.0) / n * ss);
   }
-  // Adds sum d_b d_{b+1} over consecutive pairs, sum d_b^2 over the batches (d = deviation from
-  // the weighted mean) and the number of pairs to c1, c0 and pairs: pooled, rho = c1 / c0.
+  // Adds sum d_b d_{b+1} over consecutive pairs, sum d_b^2 and the number of pairs to c1, c0 and
+  // pairs, d_b the deviation of theta_(-b) from its mean (the pseudo-values' deviations up to a
+  // factor -(n - 1), which cancels in rho = c1 / c0).
   void add_lag1(double& c1, double& c0, double& pairs) const {
-    const double m = mean();
-    if (!std::isfinite(m)) return;
-    for (std::size_t i = 0; i < v_.size(); ++i) {
-      if (!(w_[i] > 0.0)) continue;
-      const double d = v_[i] - m;
+    const auto [m, n] = mean();
+    if (n < 2) return;
+    for (std::size_t i = 0; i < t_.size(); ++i) {
+      if (!std::isfinite(t_[i])) continue;
+      const double d = t_[i] - m;
       c0 += d * d;
-      if (i + 1 < v_.size() && w_[i + 1] > 0.0) {
-        c1 += d * (v_[i + 1] - m);
+      if (i + 1 < t_.size() && std::isfinite(t_[i + 1])) {
+        c1 += d * (t_[i + 1] - m);
         pairs += 1.0;
       }
     }
   }
 
  private:
-  std::vector<double> v_, w_;
+  std::pair<double, double> mean() const {
+    double sum = 0.0, n = 0.0;
+    for (const double t : t_)
+      if (std::isfinite(t)) sum += t, n += 1.0;
+    return {n > 0.0 ? sum / n : kNaN, n};
+  }
+  std::vector<double> t_;
 };
 
 // --- self-adjusting fine histogram -----------------------------------------------------------
@@ -384,7 +366,8 @@ Profiles ProfileSampler::finish() const {
   p.err_batches = static_cast<int>(batches.size());
   // Per field, phase and slab the batch estimates; the lag-1 sums are pooled over phases.
   constexpr int kFields = 6;  // nu, T, Tx, Tz, gamma3, gamma4 (the order of Profiles::err_rho)
-  std::vector<WeightedSE> se(static_cast<std::size_t>(kFields) * nf);
+  std::vector<Jackknife> se(static_cast<std::size_t>(kFields) * nf);
+  std::vector<Cell> pre(batches.size() + 1), suf(batches.size() + 1);
   std::vector<double> c1(static_cast<std::size_t>(kFields * nz), 0.0), c0(c1), pairs(c1);
 
   for (int ph = 0; ph < np; ++ph) {
@@ -403,17 +386,32 @@ Profiles ProfileSampler::finish() const {
       p.gamma3[idx] = f.g3;
       p.gamma4[idx] = f.g4;
 
-      WeightedSE* e = &se[static_cast<std::size_t>(kFields) * idx];
-      for (const Block& b : batches) {
-        const double s_b = static_cast<double>(b.snapshots[static_cast<std::size_t>(ph)]);
-        const Cell& c = b.cells[idx];
-        e[0].add(s_b > 0.0 ? c.n / s_b * nu_unit : kNaN, s_b);
-        const CellFields fb = c.n >= kMinBlockGrains ? fields(c) : CellFields{};
-        e[1].add(fb.T, c.n);
-        e[2].add(fb.Tx, c.n);
-        e[3].add(fb.Tz, c.n);
-        e[4].add(fb.g3, c.n);
-        e[5].add(fb.g4, c.n);
+      // Leave-one-out estimates from prefix and suffix sums of the batches' moments.
+      Jackknife* e = &se[static_cast<std::size_t>(kFields) * idx];
+      const std::size_t nb = batches.size();
+      pre[0] = Cell{};
+      for (std::size_t b = 0; b < nb; ++b) {
+        pre[b + 1] = pre[b];
+        combine(pre[b + 1], batches[b].cells[idx]);
+      }
+      suf[nb] = Cell{};
+      for (std::size_t b = nb; b-- > 0;) {
+        suf[b] = batches[b].cells[idx];
+        combine(suf[b], suf[b + 1]);
+      }
+      for (std::size_t b = 0; b < nb; ++b) {
+        const double s_b = static_cast<double>(batches[b].snapshots[static_cast<std::size_t>(ph)]);
+        if (!(s_b > 0.0)) continue;  // this phase was not sampled in that batch: no data to leave out
+        const Cell& c = batches[b].cells[idx];
+        e[0].add(snaps - s_b > 0.0 ? (total.n - c.n) / (snaps - s_b) * nu_unit : kNaN);
+        Cell rest = pre[b];
+        combine(rest, suf[b + 1]);
+        const CellFields fb = fields(rest);
+        e[1].add(fb.T);
+        e[2].add(fb.Tx);
+        e[3].add(fb.Tz);
+        e[4].add(fb.g3);
+        e[5].add(fb.g4);
       }
       for (int q = 0; q < kFields; ++q)
         e[q].add_lag1(c1[static_cast<std::size_t>(q * nz + k)], c0[static_cast<std::size_t>(q * nz + k)],

@@ -18,26 +18,25 @@
 //
 // Error bars: blocks (the `block` labels given to add_snapshot, i.e. groups of cycles, in label
 // order) are joined into batches of 2^k consecutive blocks, k the largest that leaves at least
-// kMinBatches batches (k = 0 with fewer blocks). Each field is evaluated per batch; with batch
-// values theta_b and weights w_b (snapshots at that phase for nu, grains in the slab for the
-// other fields) the plain error is the standard error of the weighted mean of independent
-// estimates with variance proportional to 1/w_b:
-//   se^2 = sum_b w_b^2 (theta_b - thetabar)^2 / (W^2 - sum_b w_b^2),  W = sum_b w_b,
-//   thetabar = sum_b w_b theta_b / W,
-// which for equal weights is exactly std(theta_b)/sqrt(n_batches) (std with n_batches - 1).
+// kMinBatches batches (k = 0 with fewer blocks). The plain error of a field is the delete-one-
+// batch jackknife of its pooled estimator: with theta_(-b) the estimate from all batches but b
+// (the batches that sampled that phase; prefix and suffix sums of the moments make each one
+// exact and cheap),
+//   se^2 = (n - 1)/n sum_b (theta_(-b) - mean_b theta_(-b))^2.
+// For nu with equal snapshots per batch this is exactly std(batch means)/sqrt(n). For the
+// nonlinear fields (T, gamma3, gamma4) it is the error of the pooled estimate itself, also in
+// sparse slabs where a batch alone holds only a few grains and its own estimate would be biased
+// and bounded (sample kurtosis of a few values).
 // The dense layer's fluctuations outlive short batches, so consecutive batches are correlated:
-// rho, the lag-1 autocorrelation of consecutive batch values (each series about its own mean),
+// rho, the lag-1 autocorrelation of consecutive pseudo-values (each series about its own mean),
 // is pooled over the phases and the slabs within kRhoSlabs, and where it is significant
 // (rho > 3 / sqrt(pairs pooled)) the error is se sqrt((1 + rho) / (1 - rho)) (the AR(1) factor,
 // rho at most kRhoMax); otherwise se. rho is reported in err_rho. On an AR(1) series over 10
 // batches this restores about 0.75 of the true variance (0.46 without it; the estimate of rho
-// from 10 batches is biased low); on the default scene it halves the gap between the error bars
-// and the seed-to-seed scatter in the dense layer (docs/output.md).
-// A batch enters nu's error if it has a snapshot at that phase, and the other fields' errors if it
-// holds at least kMinBlockGrains grains in that slab and phase (and, for gamma3/gamma4, a nonzero
-// spread). Fewer than 2 such batches: err = NaN. A field with no (or too few) samples is NaN:
+// from 10 batches is biased low); measured on the default scene in docs/output.md.
+// Fewer than 2 leave-one-out estimates: err = NaN. A field with no (or too few) samples is NaN:
 // nu with no snapshot at that phase; T, Tx, Tz with fewer than 2 grains; gamma3/gamma4 also when
-// M2 = 0. In sparse slabs (a few grains per batch) the error bars are only rough.
+// M2 = 0.
 //
 // VDF (histograms of c_x on nc bins over [-c_max, c_max]): c_x needs the pooled mean and Tx,
 // which are only known at the end, and the samples cannot be stored. Method: a self-adjusting
@@ -135,7 +134,6 @@ struct Hist {  // self-adjusting fine histogram of one velocity component (see t
 
 class ProfileSampler {
  public:
-  static constexpr int kMinBlockGrains = 2;       // grains a batch needs to enter an error bar
   static constexpr std::size_t kMinBatches = 10;  // blocks are joined into batches while this many remain
   static constexpr int kRhoSlabs = 2;             // slabs either side pooled into a slab's rho
   static constexpr double kRhoMax = 0.9;          // largest rho used (an error factor of 4.4)

@@ -573,6 +573,56 @@ TEST(ProfileSampler, CorrelatedBatchesWidenTheErrorBar) {
   }
 }
 
+// A sparse slab: 4 Maxwellian grains per block, 20 blocks (80 grains, 160 pooled c_x samples).
+// Each block alone holds too few grains for its own kurtosis (the sample kurtosis of 8 values is
+// bounded and biased), so the error bars are the jackknife of the pooled estimates. Over R = 400
+// replicas the reported errors' root mean square is compared with the replicas' own standard
+// deviation of the pooled T_x, gamma3 and gamma4: the ratio of the two has a statistical error of
+// about 1/sqrt(2 R) = 3.5% from the replicas plus the jackknife's own scatter and small-sample
+// bias; the jackknife variance leans high (Efron & Stein 1981, doi:10.1214/aos/1176345462):
+// measured 1.07-1.12 here. Asserted within [0.85, 1.15].
+TEST(ProfileSampler, JackknifeErrorsHoldInSparseSlabs) {
+  const int R = 400, nblocks = 20, per_block = 4;
+  auto rng = make_rng(4242);
+  std::vector<double> tx, g3, g4, etx, eg3, eg4;
+  for (int r = 0; r < R; ++r) {
+    ProfileGrid g;
+    g.nz = 1;
+    g.nphases = 1;
+    ProfileSampler s(g);
+    for (int b = 0; b < nblocks; ++b) {
+      GrainList gl;
+      for (int i = 0; i < per_block; ++i) gl.push_back(maxwellian(rng.get(), 0.0, 1.0, 2.0, 2.0, Vec3::Zero()));
+      s.add_snapshot(0, b, gl);
+    }
+    const Profiles p = s.finish();
+    tx.push_back(p.Tx[0]);
+    g3.push_back(p.gamma3[0]);
+    g4.push_back(p.gamma4[0]);
+    etx.push_back(p.Tx_err[0]);
+    eg3.push_back(p.gamma3_err[0]);
+    eg4.push_back(p.gamma4_err[0]);
+  }
+  auto sd = [](const std::vector<double>& v) {
+    double m = 0.0, q = 0.0;
+    for (double x : v) m += x;
+    m /= static_cast<double>(v.size());
+    for (double x : v) q += (x - m) * (x - m);
+    return std::sqrt(q / static_cast<double>(v.size() - 1));
+  };
+  auto rms = [](const std::vector<double>& v) {
+    double q = 0.0;
+    for (double x : v) q += x * x;
+    return std::sqrt(q / static_cast<double>(v.size()));
+  };
+  const double r_tx = rms(etx) / sd(tx), r_g3 = rms(eg3) / sd(g3), r_g4 = rms(eg4) / sd(g4);
+  std::printf("sparse slab: error / scatter  Tx %.3f  gamma3 %.3f  gamma4 %.3f\n", r_tx, r_g3, r_g4);
+  for (const double ratio : {r_tx, r_g3, r_g4}) {
+    EXPECT_GT(ratio, 0.85);
+    EXPECT_LT(ratio, 1.15);
+  }
+}
+
 TEST(CubeMoments, ExactSmallCase) {
   // Two grains with peculiar velocities +-(1, 0, 0) about a flow (5, 5, 5): C = 1, T = 1/3,
   // <C^4> = 1, a2 = 1/(15/9) - 1 = -0.4; |w|^2 = 9 and 0: T_rot = (0.4/4) (9/2)/3 = 0.15.
