@@ -3,10 +3,10 @@
 Runs the scene in mode "md" (the reference) and in mode "hybrid" with each band
 [bottom, top], for seeds 1..S, two runs at a time. For each run it takes the profiles nu(z),
 T(z), T_z(z)/T_x(z) averaged over the sampled phases; for each configuration the mean over the
-seeds, with the seed-to-seed standard error as the error bar. (The runs' own block errors are
-not used: over 4-cycle blocks they underestimate the seed-to-seed scatter of the dense layer
-several-fold, chi^2/dof ~ 20 between two MD seeds, because the layer's fluctuations outlive the
-blocks.) It reports, in three regions (below the band, in it, above it up to z_max), the mean
+seeds, with the seed-to-seed standard error as the error bar. (The runs' own error bars are
+not used: in the dense layer they still fall short of the seed-to-seed scatter by 1.2-1.6x,
+docs/output.md, because the layer's fluctuations outlive what a run of 40-80 cycles can
+resolve.) It reports, in three regions (below the band, in it, above it up to z_max), the mean
 relative deviation of the hybrid from MD and chi^2/dof of the deviations in units of the
 combined error bar (about 1 when they agree within the statistics).
 It also runs the speed-for-accuracy knobs (exchange_interval, dsmc.time_step) at the default band.
