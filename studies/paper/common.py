@@ -8,7 +8,7 @@ Conventions (the paper's where it states them, ours otherwise):
 - phase ft = 0 at the plate's mean position moving up; the paper's ft = -0.2 is ft = 0.8 here;
 - time averages are plain means over the uniformly spaced phases ft = 0, 0.1, ..., 0.9 (the paper:
   60 phases); ft = 0.25 (also sampled, for EffectiveE) is left out of them;
-- error bars are one standard error (batch means over run.block_cycles cycles, docs/output.md);
+- error bars are one standard error (jackknife over batches of cycles with an AR(1) factor, docs/output.md);
   the error of a mean over phases is the mean of the phases' errors, the bound for fully
   correlated phases: the same grains are seen at every phase of a cycle, and in the nearly
   collisionless region with nearly the same velocities (treating them as independent would

@@ -18,7 +18,7 @@ Every row is computed here from the HDF5 outputs; definitions (the paper gives n
 - steady-region gamma4: time average over z_s to z_s + 20 sigma (plot_kurtosis_Vmax.py);
 - alpha: stretched-exponential slopes of plot_lnlnYF.py / plot_lnlnNF.py (same windows);
 - E_rot/E_tr: mean of the /energy series over its second half (the sampled cycles).
-Error bars: one standard error (batch means over run.block_cycles cycles, docs/output.md)."""
+Error bars: one standard error (jackknife over batches of cycles with an AR(1) factor, docs/output.md)."""
 import os
 import sys
 
