@@ -426,10 +426,12 @@ Profiles ProfileSampler::finish() const {
     }
   }
   // Batches that are still correlated: the AR(1) factor sqrt((1 + rho) / (1 - rho)) from the
-  // lag-1 autocorrelation of consecutive batches, pooled over the phases and the slabs within
-  // kRhoSlabs (which share the layer's slow fluctuations), applied where it is significant
-  // (raw rho > 3 / sqrt(pairs), three standard errors of rho for uncorrelated batches), at most
-  // kRhoMax.
+  // lag-1 autocorrelation of consecutive pseudo-values, pooled over the phases and the slabs
+  // within kRhoSlabs (which share the layer's slow fluctuations), applied where it is significant
+  // (raw rho > 3 / sqrt(pairs), three standard errors of rho for uncorrelated batches). Each
+  // series is taken about its own mean, which biases the raw estimate low by (1 + 3 rho) / n for
+  // n batches (Marriott & Pope 1954, doi:10.1093/biomet/41.3-4.390); that is undone to first
+  // order, and rho is kept at most kRhoMax.
   p.err_rho.assign(static_cast<std::size_t>(kFields * nz), kNaN);
   std::vector<double>* errs[kFields] = {&p.nu_err, &p.T_err, &p.Tx_err, &p.Tz_err, &p.gamma3_err, &p.gamma4_err};
   for (int q = 0; q < kFields; ++q) {
@@ -442,7 +444,8 @@ Profiles ProfileSampler::finish() const {
         sp += pairs[qj];
       }
       const double raw = s0 > 0.0 && sp > 0.0 ? s1 / s0 : kNaN;
-      const double rho = std::min(raw, kRhoMax);
+      const double nbat = static_cast<double>(batches.size());
+      const double rho = std::isfinite(raw) ? std::min(nbat > 3.0 ? (nbat * raw + 1.0) / (nbat - 3.0) : raw, kRhoMax) : kNaN;
       const bool correlated = std::isfinite(raw) && raw > 3.0 / std::sqrt(sp);
       const double factor = correlated ? std::sqrt((1.0 + rho) / (1.0 - rho)) : 1.0;
       for (int ph = 0; ph < np; ++ph) {

@@ -30,10 +30,11 @@
 // The dense layer's fluctuations outlive short batches, so consecutive batches are correlated:
 // rho, the lag-1 autocorrelation of consecutive pseudo-values (each series about its own mean),
 // is pooled over the phases and the slabs within kRhoSlabs, and where it is significant
-// (rho > 3 / sqrt(pairs pooled)) the error is se sqrt((1 + rho) / (1 - rho)) (the AR(1) factor,
-// rho at most kRhoMax); otherwise se. rho is reported in err_rho. On an AR(1) series over 10
-// batches this restores about 0.75 of the true variance (0.46 without it; the estimate of rho
-// from 10 batches is biased low); measured on the default scene in docs/output.md.
+// (raw rho > 3 / sqrt(pairs pooled)) the error is se sqrt((1 + rho) / (1 - rho)) (the AR(1)
+// factor, rho freed of its first-order small-sample bias (1 + 3 rho)/n and at most kRhoMax);
+// otherwise se. rho is reported in err_rho. On AR(1) series over 10 batches this gives 1.2 times
+// the true variance, a little conservative (plain batch means: 0.46); on the default scene see
+// docs/output.md.
 // Fewer than 2 leave-one-out estimates: err = NaN. A field with no (or too few) samples is NaN:
 // nu with no snapshot at that phase; T, Tx, Tz with fewer than 2 grains; gamma3/gamma4 also when
 // M2 = 0.

@@ -518,22 +518,24 @@ TEST(ProfileSampler, RawRestoreRoundTrip) {
 // --- periodic cube -------------------------------------------------------------------------------
 
 // Error bars of a correlated series. Each cycle (one block) puts n_t = 100 + round(10 x_t) grains
-// in each of 5 slabs, x_t an AR(1) process (x_t = phi x_{t-1} + sqrt(1 - phi^2) e_t, unit
-// variance, started stationary). The true variance of the C-cycle mean of n is
+// in each of 5 slabs at each of 5 phases, every (phase, slab) with its own AR(1) process x_t
+// (x_t = phi x_{t-1} + sqrt(1 - phi^2) e_t, unit variance, started stationary). The true
+// variance of the C-cycle mean of n is
 //   100 V_C,  V_C = [(1 + phi)/(1 - phi) - 2 phi (1 - phi^C) / (C (1 - phi)^2)] / C
 // (plus 1/12 / C from the rounding, included). With C = 40 cycles the sampler makes 10 batches of
 // 4 cycles; for phi = 0.7 their plain batch-means variance has the expectation
-// (V_4 - V_40) / (9 V_40) = 0.46 of the truth (exact for this process). The AR(1) factor of the
-// header multiplies it by (1 + rho) / (1 - rho) with rho the batches' lag-1 autocorrelation, 0.41
-// here, estimated from 10 batches, which biases it low by about (1 + 3 rho) / 10 (Marriott & Pope
-// 1954): the first-order expectation is then 0.68, measured 0.75 +- 0.065 over R = 200 replicas.
-// Asserted: above 0.55 (the plain batch means, 0.46 +- 0.033 over the replicas, fail it) and
-// below 1.1. Uncorrelated counts (phi = 0): each ratio scatters by sqrt(2 / 9), 3.3% for the mean,
-// and the significance test lets a chance correlation through in a few replicas (more often than
-// in a real bed: the 5 slabs carry the same series, so the pooled pairs overstate the independent
-// ones), an upward bias measured at 1.065 +- 0.040; asserted within [0.9, 1.15].
+// (V_4 - V_40) / (9 V_40) = 0.46 of the truth (exact for this process). The batches' lag-1
+// autocorrelation is 0.414; pooled over the 25 series and freed of its (1 + 3 rho)/n bias it
+// gives the AR(1) factor (1 + rho)/(1 - rho) = 2.41, so the first-order expectation is
+// 0.46 x 2.41 = 1.11, raised about 4% by the factor's convexity over the pooled estimate's
+// scatter (0.095): 1.15. (It exceeds 1 because block means of an AR(1) process are not AR(1):
+// the exact factor at this batch length is 2.17.) Over R = 200 replicas the mean has a standard
+// error of 0.063 (measured 1.21); asserted within 4 of them of 1.15. The plain batch means fail
+// it. Uncorrelated counts (phi = 0): each ratio scatters by sqrt(2 / 9), 0.033 for the mean, and
+// the significance test keeps the factor at 1 almost always (measured 1.004 +- 0.036); asserted
+// within 4 standard errors of 1.
 TEST(ProfileSampler, CorrelatedBatchesWidenTheErrorBar) {
-  const int C = 40, R = 200, nz = 5;
+  const int C = 40, R = 200, nz = 5, np = 5;
   for (const double phi : {0.7, 0.0}) {
     auto rng = make_rng(phi > 0.0 ? 77 : 78);
     const double var_c = ((1.0 + phi) / (1.0 - phi) - 2.0 * phi * (1.0 - std::pow(phi, C)) / (C * (1.0 - phi) * (1.0 - phi))) / C;
@@ -542,17 +544,22 @@ TEST(ProfileSampler, CorrelatedBatchesWidenTheErrorBar) {
     for (int r = 0; r < R; ++r) {
       ProfileGrid g;
       g.nz = nz;
-      g.nphases = 1;
+      g.nphases = np;
       g.area = std::numbers::pi / 6.0;  // nu = grains in a unit-height slab
       ProfileSampler s(g);
-      double x = gsl_ran_gaussian(rng.get(), 1.0);
+      std::vector<double> x(static_cast<std::size_t>(nz * np));  // one series per (phase, slab)
+      for (double& xk : x) xk = gsl_ran_gaussian(rng.get(), 1.0);
       for (int t = 0; t < C; ++t) {
-        x = phi * x + std::sqrt(1.0 - phi * phi) * gsl_ran_gaussian(rng.get(), 1.0);
-        const int n = 100 + static_cast<int>(std::lround(10.0 * x));
-        GrainList gl;
-        for (int k = 0; k < nz; ++k)
-          for (int i = 0; i < n; ++i) gl.push_back(grain(k + 0.5, 0.0, 0.0, 0.0));
-        s.add_snapshot(0, t, gl);
+        for (int ph = 0; ph < np; ++ph) {
+          GrainList gl;
+          for (int k = 0; k < nz; ++k) {
+            double& xk = x[static_cast<std::size_t>(ph * nz + k)];
+            xk = phi * xk + std::sqrt(1.0 - phi * phi) * gsl_ran_gaussian(rng.get(), 1.0);
+            const int n = 100 + static_cast<int>(std::lround(10.0 * xk));
+            for (int i = 0; i < n; ++i) gl.push_back(grain(k + 0.5, 0.0, 0.0, 0.0));
+          }
+          s.add_snapshot(ph, t, gl);
+        }
       }
       const Profiles p = s.finish();
       ASSERT_EQ(p.err_batches, 10);
@@ -564,11 +571,10 @@ TEST(ProfileSampler, CorrelatedBatchesWidenTheErrorBar) {
     const double mean = sum / R, se = std::sqrt((sum2 / R - mean * mean) / R);
     std::printf("phi %.1f: mean err^2 / true variance %.3f +- %.3f\n", phi, mean, se);
     if (phi > 0.0) {
-      EXPECT_GT(mean, 0.55) << "correlated: mean err^2 / true variance " << mean << " +- " << se;
-      EXPECT_LT(mean, 1.1) << "correlated: mean err^2 / true variance " << mean << " +- " << se;
+      EXPECT_GT(mean, 1.15 - 4.0 * 0.063) << "correlated: mean err^2 / true variance " << mean << " +- " << se;
+      EXPECT_LT(mean, 1.15 + 4.0 * 0.063) << "correlated: mean err^2 / true variance " << mean << " +- " << se;
     } else {
-      EXPECT_GT(mean, 0.9) << "uncorrelated: " << mean << " +- " << se;
-      EXPECT_LT(mean, 1.15) << "uncorrelated: " << mean << " +- " << se;
+      EXPECT_NEAR(mean, 1.0, 4.0 * std::sqrt(2.0 / 9.0 / R)) << "uncorrelated: " << mean << " +- " << se;
     }
   }
 }
