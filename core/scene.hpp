@@ -128,7 +128,7 @@ struct HybridSection {
   double band_bottom = 35.0;       // sigma: a DSMC grain below this is handed to the MD
   double band_top = 45.0;          // sigma: an MD grain above this is handed to the DSMC
   double exchange_interval = 0.1;  // plate periods between handovers
-  double cross_cell_width = 5.0;   // sigma: lateral side of the band's cross-collision cells (0 = whole layers)
+  double cross_cell_width = 10.0;  // sigma: lateral side of the band's cross-collision cells (0 = whole layers)
 };
 
 const char* to_string(DsmcSection::Collision v);

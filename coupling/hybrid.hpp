@@ -39,7 +39,7 @@ struct HybridParams {
   // Lateral side of the band's cross-collision cells (sigma; an integer number per box side, as
   // the DSMC's columns); 0 = whole layers. Local cells let the cross collisions follow lateral
   // structure (the frictional layer's convection, docs/hybrid.md).
-  double cross_cell_width = 5.0;
+  double cross_cell_width = 10.0;
 };
 
 // The height of the band's collision layers: the DSMC's cell height.

@@ -8,7 +8,8 @@ band (5 <= z < 35), in it (35 <= z < 45) and above it (45 <= z < 100). The six r
 give a mean and a seed-to-seed standard error (which includes every correlation between heights
 and cycles); Welch's t compares the two modes. Asserted: |t| < 4 for all nine comparisons (each
 has a false-alarm probability of about 0.3% with ~10 degrees of freedom, about 3% for the
-nine together). Measured (2026-12-14): worst |t| = 2.2; the standard errors are 0.2-0.8% below
+nine together). Measured (2026-12-14): worst |t| = 1.88 with the default 10 sigma cross-collision
+cells (2.2 with whole layers); the standard errors are 0.2-0.8% below
 the band and 1.3-4% in and above it. The first version of the band, without MD-DSMC collisions,
 put T_z/T_x in the band 10% high (t ~ 7 at the 1.3% error here), which this test rejects.
 """

@@ -178,7 +178,7 @@ TEST(Scene, HybridBandRules) {
   EXPECT_DOUBLE_EQ(ok.hybrid.band_bottom, 35.0);
   EXPECT_DOUBLE_EQ(ok.hybrid.band_top, 45.0);
   EXPECT_DOUBLE_EQ(ok.hybrid.exchange_interval, 0.1);
-  EXPECT_DOUBLE_EQ(ok.hybrid.cross_cell_width, 5.0);
+  EXPECT_DOUBLE_EQ(ok.hybrid.cross_cell_width, 10.0);
   EXPECT_EQ(to_toml(parse_scene(to_toml(ok), "resolved.toml")), to_toml(ok));
   EXPECT_TRUE(errors_of(kBase, {{"hybrid.band_top", "20"}}).empty());  // mode md: not checked
   auto first = [](const std::vector<Diagnostic>& d) { return d.empty() ? Diagnostic{} : d.front(); };
