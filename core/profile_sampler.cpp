@@ -368,6 +368,7 @@ Profiles ProfileSampler::finish() const {
   constexpr int kFields = 6;  // nu, T, Tx, Tz, gamma3, gamma4 (the order of Profiles::err_rho)
   std::vector<Jackknife> se(static_cast<std::size_t>(kFields) * nf);
   std::vector<Cell> pre(batches.size() + 1), suf(batches.size() + 1);
+  std::vector<int> grain_batches(nf, 0);  // batches holding grains, per phase and slab
   std::vector<double> c1(static_cast<std::size_t>(kFields * nz), 0.0), c0(c1), pairs(c1);
 
   for (int ph = 0; ph < np; ++ph) {
@@ -403,6 +404,7 @@ Profiles ProfileSampler::finish() const {
         const double s_b = static_cast<double>(batches[b].snapshots[static_cast<std::size_t>(ph)]);
         if (!(s_b > 0.0)) continue;  // this phase was not sampled in that batch: no data to leave out
         const Cell& c = batches[b].cells[idx];
+        if (c.n > 0.0) ++grain_batches[idx];
         e[0].add(snaps - s_b > 0.0 ? (total.n - c.n) / (snaps - s_b) * nu_unit : kNaN);
         Cell rest = pre[b];
         combine(rest, suf[b + 1]);
@@ -450,7 +452,8 @@ Profiles ProfileSampler::finish() const {
       const double factor = correlated ? std::sqrt((1.0 + rho) / (1.0 - rho)) : 1.0;
       for (int ph = 0; ph < np; ++ph) {
         const std::size_t idx = static_cast<std::size_t>(ph) * static_cast<std::size_t>(nz) + static_cast<std::size_t>(k);
-        (*errs[q])[idx] = se[static_cast<std::size_t>(kFields) * idx + static_cast<std::size_t>(q)].error() * factor;
+        const bool enough = q == 0 || grain_batches[idx] >= std::min<int>(kMinGrainBatches, static_cast<int>(batches.size()));
+        (*errs[q])[idx] = enough ? se[static_cast<std::size_t>(kFields) * idx + static_cast<std::size_t>(q)].error() * factor : kNaN;
       }
       p.err_rho[static_cast<std::size_t>(q * nz + k)] = rho;
     }

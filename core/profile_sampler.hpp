@@ -35,7 +35,9 @@
 // otherwise se. rho is reported in err_rho. On AR(1) series over 10 batches this gives 1.2 times
 // the true variance, a little conservative (plain batch means: 0.46); on the default scene see
 // docs/output.md.
-// Fewer than 2 leave-one-out estimates: err = NaN. A field with no (or too few) samples is NaN:
+// Fewer than 2 leave-one-out estimates, or (T, Tx, Tz, gamma3, gamma4) fewer than kMinGrainBatches
+// batches (all of them when there are fewer) holding grains of that slab and phase: err = NaN (with all grains in one batch every
+// leave-one-out estimate but one would be the same, and the jackknife would claim no error). A field with no (or too few) samples is NaN:
 // nu with no snapshot at that phase; T, Tx, Tz with fewer than 2 grains; gamma3/gamma4 also when
 // M2 = 0.
 //
@@ -136,6 +138,7 @@ struct Hist {  // self-adjusting fine histogram of one velocity component (see t
 class ProfileSampler {
  public:
   static constexpr std::size_t kMinBatches = 10;  // blocks are joined into batches while this many remain
+  static constexpr int kMinGrainBatches = 3;      // batches holding grains a T, T_x, T_z, gamma error needs (all of them when fewer)
   static constexpr int kRhoSlabs = 2;             // slabs either side pooled into a slab's rho
   static constexpr double kRhoMax = 0.9;          // largest rho used (an error factor of 4.4)
   static constexpr double kMaxSpeed = 1048576.0;  // 2^20 sqrt(g sigma): larger |v_i| is skipped

@@ -629,6 +629,35 @@ TEST(ProfileSampler, JackknifeErrorsHoldInSparseSlabs) {
   }
 }
 
+// A slab seen in fewer than kMinGrainBatches batches has no T or gamma error (with all its grains
+// in one batch the jackknife's leave-one-out estimates would all agree and claim zero error);
+// seen in that many, it has one.
+TEST(ProfileSampler, SlabSeenInTooFewBatchesHasNoError) {
+  auto rng = make_rng(99);
+  for (const int seen : {1, ProfileSampler::kMinGrainBatches}) {
+    ProfileGrid g;
+    g.nz = 1;
+    g.nphases = 1;
+    ProfileSampler s(g);
+    for (int b = 0; b < 10; ++b) {
+      GrainList gl;
+      if (b < seen)
+        for (int i = 0; i < 20; ++i) gl.push_back(maxwellian(rng.get(), 0.0, 1.0, 1.0, 1.0, Vec3::Zero()));
+      s.add_snapshot(0, b, gl);
+    }
+    const Profiles p = s.finish();
+    EXPECT_TRUE(std::isfinite(p.Tx[0]));
+    EXPECT_TRUE(std::isfinite(p.nu_err[0]) && p.nu_err[0] > 0.0);
+    if (seen < ProfileSampler::kMinGrainBatches) {
+      EXPECT_TRUE(std::isnan(p.Tx_err[0]));
+      EXPECT_TRUE(std::isnan(p.gamma4_err[0]));
+    } else {
+      EXPECT_TRUE(std::isfinite(p.Tx_err[0]) && p.Tx_err[0] > 0.0);
+      EXPECT_TRUE(std::isfinite(p.gamma4_err[0]) && p.gamma4_err[0] > 0.0);
+    }
+  }
+}
+
 TEST(CubeMoments, ExactSmallCase) {
   // Two grains with peculiar velocities +-(1, 0, 0) about a flow (5, 5, 5): C = 1, T = 1/3,
   // <C^4> = 1, a2 = 1/(15/9) - 1 = -0.4; |w|^2 = 9 and 0: T_rot = (0.4/4) (9/2)/3 = 0.15.
