@@ -436,6 +436,8 @@ Profiles ProfileSampler::finish() const {
   // order, and rho is kept at most kRhoMax.
   p.err_rho.assign(static_cast<std::size_t>(kFields * nz), kNaN);
   std::vector<double>* errs[kFields] = {&p.nu_err, &p.T_err, &p.Tx_err, &p.Tz_err, &p.gamma3_err, &p.gamma4_err};
+  const double nbat = static_cast<double>(batches.size());
+  const int min_grain_batches = std::min<int>(kMinGrainBatches, static_cast<int>(batches.size()));
   for (int q = 0; q < kFields; ++q) {
     for (int k = 0; k < nz; ++k) {
       double s1 = 0.0, s0 = 0.0, sp = 0.0;
@@ -446,13 +448,12 @@ Profiles ProfileSampler::finish() const {
         sp += pairs[qj];
       }
       const double raw = s0 > 0.0 && sp > 0.0 ? s1 / s0 : kNaN;
-      const double nbat = static_cast<double>(batches.size());
       const double rho = std::isfinite(raw) ? std::min(nbat > 3.0 ? (nbat * raw + 1.0) / (nbat - 3.0) : raw, kRhoMax) : kNaN;
       const bool correlated = std::isfinite(raw) && raw > 3.0 / std::sqrt(sp);
       const double factor = correlated ? std::sqrt((1.0 + rho) / (1.0 - rho)) : 1.0;
       for (int ph = 0; ph < np; ++ph) {
         const std::size_t idx = static_cast<std::size_t>(ph) * static_cast<std::size_t>(nz) + static_cast<std::size_t>(k);
-        const bool enough = q == 0 || grain_batches[idx] >= std::min<int>(kMinGrainBatches, static_cast<int>(batches.size()));
+        const bool enough = q == 0 || grain_batches[idx] >= min_grain_batches;
         (*errs[q])[idx] = enough ? se[static_cast<std::size_t>(kFields) * idx + static_cast<std::size_t>(q)].error() * factor : kNaN;
       }
       p.err_rho[static_cast<std::size_t>(q * nz + k)] = rho;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/collision.hpp"
+#include "kinetic/collision_cells.hpp"
 #include "kinetic/random.hpp"
 
 namespace shaker::hybrid {
@@ -104,8 +105,7 @@ double cross_collide(const HybridParams& p, double dt, double z_lo, double z_hi,
                      const std::function<void(double)>& observer) {
   const double h = band_layer_height(p);
   const auto columns = [&](double w) {
-    if (!(p.cross_cell_width > 0.0)) return std::int64_t{1};
-    return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::min(std::round(w / p.cross_cell_width), 1e6)));
+    return std::int64_t{p.cross_cell_width > 0.0 ? kinetic::cells_along(w, p.cross_cell_width) : 1};
   };
   const std::int64_t nx = columns(p.md.width_x), ny = columns(p.md.width_y);
   const double dx = p.md.width_x / static_cast<double>(nx), dy = p.md.width_y / static_cast<double>(ny);

@@ -8,12 +8,10 @@
 
 namespace shaker::kinetic {
 
-namespace {
 int cells_along(double length, double target) {
   const double n = std::round(length / target);
   return n < 1.0 ? 1 : static_cast<int>(std::min(n, 1e9));
 }
-}  // namespace
 
 CellGrid::CellGrid(const DsmcParams& p)
     : bed_(p.geometry == Geometry::vibrated_bed),

@@ -22,6 +22,10 @@
 
 namespace shaker::kinetic {
 
+// Cells of side close to `target` along a periodic side of `length`: round(length / target), at
+// least 1 (the DSMC's columns; the hybrid band's cross-collision cells use the same rule).
+int cells_along(double length, double target);
+
 class CellGrid {
  public:
   // Throws std::invalid_argument for non-positive sizes or more than 2^31 cells.

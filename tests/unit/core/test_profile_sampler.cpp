@@ -530,7 +530,8 @@ TEST(ProfileSampler, RawRestoreRoundTrip) {
 // 0.46 x 2.41 = 1.11, raised about 4% by the factor's convexity over the pooled estimate's
 // scatter (0.095): 1.15. (It exceeds 1 because block means of an AR(1) process are not AR(1):
 // the exact factor at this batch length is 2.17.) Over R = 200 replicas the mean has a standard
-// error of 0.063 (measured 1.21); asserted within 4 of them of 1.15. The plain batch means fail
+// error of 0.063 (measured 1.21, with the replicas' own standard error); asserted within 4 of
+// those of 1.15. The plain batch means fail
 // it. Uncorrelated counts (phi = 0): each ratio scatters by sqrt(2 / 9), 0.033 for the mean, and
 // the significance test keeps the factor at 1 almost always (measured 1.004 +- 0.036); asserted
 // within 4 standard errors of 1.
@@ -571,8 +572,7 @@ TEST(ProfileSampler, CorrelatedBatchesWidenTheErrorBar) {
     const double mean = sum / R, se = std::sqrt((sum2 / R - mean * mean) / R);
     std::printf("phi %.1f: mean err^2 / true variance %.3f +- %.3f\n", phi, mean, se);
     if (phi > 0.0) {
-      EXPECT_GT(mean, 1.15 - 4.0 * 0.063) << "correlated: mean err^2 / true variance " << mean << " +- " << se;
-      EXPECT_LT(mean, 1.15 + 4.0 * 0.063) << "correlated: mean err^2 / true variance " << mean << " +- " << se;
+      EXPECT_NEAR(mean, 1.15, 4.0 * se) << "correlated: mean err^2 / true variance " << mean << " +- " << se;
     } else {
       EXPECT_NEAR(mean, 1.0, 4.0 * std::sqrt(2.0 / 9.0 / R)) << "uncorrelated: " << mean << " +- " << se;
     }
