@@ -5,6 +5,8 @@ add_library(shaker_core
   plate.cpp
   profile_sampler.cpp
   scene.cpp
+  scene_reader.cpp
+  scene_table.cpp
   scene_check.cpp
   errors.cpp
   hdf5_file.cpp

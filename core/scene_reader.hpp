@@ -1,0 +1,25 @@
+// Reading a parsed scene table into a Scene, one row of the settings table at a time, with the
+// single-key checks (type, range, known names), and merging --set overrides. Internal to the
+// scene files of core/.
+#pragma once
+#include <set>
+#include <string>
+#include <toml++/toml.h>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/scene.hpp"
+
+namespace shaker::scene_detail {
+
+// Applies KEY=VALUE overrides onto the parsed table, reporting malformed ones; override_keys
+// gets the keys set, so that their messages name "--set" instead of the file.
+void apply_overrides(toml::table& root, const std::vector<Override>& overrides, Diagnostics& d,
+                     std::set<std::string>& override_keys);
+
+// Every row of scene_settings() read from root (defaults where absent), unknown sections and
+// keys reported. No cross-key checks.
+Scene read_settings(const toml::table& root, const std::string& file, const std::set<std::string>& override_keys,
+                    Diagnostics& d);
+
+}  // namespace shaker::scene_detail
