@@ -1,6 +1,7 @@
 shaker_unit_test(test_collision SOURCES test_collision.cpp LIBS shaker::core)
 shaker_unit_test(test_plate SOURCES test_plate.cpp LIBS shaker::core)
 shaker_unit_test(test_profile_sampler SOURCES test_profile_sampler.cpp LIBS shaker::core GSL::gsl)
-shaker_unit_test(test_scene SOURCES test_scene.cpp test_units.cpp LIBS shaker::core)
+shaker_unit_test(test_scene SOURCES test_scene.cpp test_scene_table.cpp test_units.cpp
+                 LIBS shaker::core)
 shaker_unit_test(test_hdf5 SOURCES test_hdf5.cpp LIBS shaker::core hdf5::hdf5)
 shaker_unit_test(test_lateral_map SOURCES test_lateral_map.cpp LIBS shaker::core)

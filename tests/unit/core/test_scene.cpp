@@ -1,4 +1,5 @@
 // Scene parsing and validation: every rule, good and bad, table-driven; overrides; malformed TOML.
+// The settings table itself (defaults, round trips) is tested in test_scene_table.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,11 +62,10 @@ TEST(Scene, EmptyFileTakesDefaults) {
   EXPECT_DOUBLE_EQ(s.grains.restitution, 0.9);
 }
 
-TEST(Scene, ResolvedTomlRoundTrips) {
+// Round trips of every key through to_toml: test_scene_table.cpp.
+TEST(Scene, ResolvedSceneIsValid) {
   const Scene s = parse_scene(kBase, "s.toml");
-  const std::string t = to_toml(s);
-  const Scene s2 = parse_scene(t, "resolved.toml");
-  EXPECT_EQ(to_toml(s2), t);
+  const Scene s2 = parse_scene(to_toml(s), "resolved.toml");  // cross-key checks pass again
   EXPECT_EQ(s2.grains.count, s.grains.count);
 }
 
