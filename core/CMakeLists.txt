@@ -5,6 +5,7 @@ add_library(shaker_core
   plate.cpp
   profile_sampler.cpp
   scene.cpp
+  scene_doc.cpp
   scene_reader.cpp
   scene_table.cpp
   scene_check.cpp

@@ -244,7 +244,7 @@ std::vector<Setting> make_rows() {
       .doc("TC model t_c in internal time units (√(σ/g); periodic_cube σ/√T0); 0 disables");
   md.number("rest_speed", &MdSection::rest_speed, 1e-3).range(0.0, 1.0).unit("√(gσ)").allowed("0 <= value <= 1")
       .doc("below this approach speed relative to the plate a grain rests on the plate and rides with it until "
-           "the plate accelerates downward faster than g (docs/physics.md); shared by dsmc mode");
+           "the plate accelerates downward faster than g ([physics.md](physics.md)); shared by dsmc mode");
 
   SectionRows<HydroSection> hydro(rows, "hydro", &Scene::hydro);
   hydro.choice("backend", &H::backend, kHydroBackends, H::Backend::kinsol)
