@@ -1,6 +1,8 @@
 // A scene file (TOML) parsed once into validated, typed parameter structs, in the paper's units
 // as written (sigma in metres, f in Hz, lengths in sigma). Strict: unknown keys, wrong types,
 // out-of-range values and cross-key contradictions are all reported at once (InputError).
+// A new key is a member here plus its row in core/scene_table.cpp (which parses, writes and
+// documents it).
 #pragma once
 #include <cstdint>
 #include <string>
