@@ -11,10 +11,13 @@
 #include <vector>
 
 #include "core/collision.hpp"
+#include "core/particle_solver.hpp"
 #include "kinetic/collision_cells.hpp"
 #include "kinetic/random.hpp"
 
 namespace shaker::hybrid {
+
+static_assert(ParticleSolver<Simulation>);
 
 namespace {
 

@@ -1,21 +1,6 @@
-// The hybrid solver (PHYSICS.md section 10, docs/hybrid.md): the event-driven MD owns the grains
-// of the dense, oscillating layer near the plate, the DSMC those of the dilute gas above, and a
-// grain changes owner across an overlap band [band_bottom, band_top] with hysteresis: an MD grain
-// goes to the DSMC once above band_top, a DSMC grain to the MD once below band_bottom. Handovers
-// happen at fixed exchange times k * exchange_interval; in between both solvers run on their own,
-// each over the whole box (free flight, plate and lid are the same in both), so a grain past the
-// band's edge between two exchanges is still moved exactly.
-//
-// Shaped like md::Simulation and kinetic::Simulation so the run driver drives it unchanged.
-// Grains keep their identity (index into grains()), so mass, momentum and energy are conserved
-// by construction; the budget is the sum of the two solvers' budgets and the band's.
-//
-// Collisions between grains of different owners: each solver collides only its own grains, so
-// at every exchange time the band adds the MD-DSMC collisions of the interval just ended, sampled
-// like the DSMC's Boltzmann collisions (cells of the DSMC's cell height and cross_cell_width wide,
-// the |v12| pi sigma^2 / V rate of each cross pair, a provable majorant, the contact normal drawn with
-// the |v12 . n| kernel, core's Walton rule), before the handovers. What remains approximate is
-// measured against pure MD in docs/hybrid.md.
+// The hybrid solver (docs/hybrid.md): the event-driven MD holds the dense layer near the plate,
+// the DSMC the dilute gas above; grains change owner across a band, where the two populations
+// also collide with each other.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -84,14 +69,33 @@ HybridState split_initial(const HybridParams& p, const md::MDState& all);
 
 // The MD-DSMC collisions of an interval dt between grains a (MD) and b (DSMC), both at the same
 // time, in the cells between heights z_lo and z_hi: each cross pair in a cell of volume V
-// collides at the Boltzmann rate pi sigma^2 |v_ij| / V. Velocities and spins are updated in
-// place; returns the energy dissipated. (The band calls it at every exchange; public for tests.)
+// collides at the Boltzmann rate pi sigma^2 |v_ij| / V, sampled like the DSMC's Boltzmann
+// collisions (a provable majorant, the contact normal drawn with the |v_ij . n| kernel, core's
+// Walton rule). The cells are the DSMC's cell height high and cross_cell_width wide. Velocities
+// and spins are updated in place; returns the energy dissipated. (The band calls it at every
+// exchange; public for tests.)
 double cross_collide(const HybridParams& p, double dt, double z_lo, double z_hi, std::vector<GrainState>& a,
                      std::vector<GrainState>& b, kinetic::Rng& rng, BandCounters& band,
                      const std::function<void(double)>& observer);
 
+// A particle solver (the contract is core/particle_solver.hpp). A grain changes owner across the
+// band [band_bottom, band_top] with hysteresis: an MD grain goes to the DSMC once above band_top,
+// a DSMC grain to the MD once below band_bottom. Handovers happen at fixed exchange times
+// k * exchange_interval; in between both solvers run on their own, each over the whole box (free
+// flight, plate and lid are the same in both), so a grain past the band's edge between two
+// exchanges is still moved exactly. Grains keep their identity (index into grains()), so mass,
+// momentum and energy are conserved by construction; the budget is the sum of the two solvers'
+// budgets and the band's.
+//
+// Each solver collides only its own grains, so at every exchange time the band adds the MD-DSMC
+// collisions of the interval just ended (cross_collide), before the handovers. What remains
+// approximate is measured against pure MD in docs/hybrid.md.
 class Simulation {
  public:
+  using Params = HybridParams;
+  using State = HybridState;
+  using Counters = hybrid::Counters;
+
   // Throws std::invalid_argument on invalid parameters or state (as the two solvers do, or ids
   // that are not a permutation of 0..N-1).
   Simulation(const HybridParams& params, HybridState state);
@@ -99,12 +103,12 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Runs both solvers to t, performing every exchange with time <= t on the way.
+  // Performs every exchange with time <= t on the way.
   void advance_to(double t);
 
   double time() const;
-  const std::vector<GrainState>& grains() const;  // identity order, at time()
-  const EnergyBudget& budget() const;             // sum of both solvers'
+  const std::vector<GrainState>& grains() const;  // identity order
+  const EnergyBudget& budget() const;
   const Counters& counters() const;
   double kinetic_energy() const;
   double rotational_energy() const;

@@ -8,12 +8,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/particle_solver.hpp"
 #include "kinetic/collision_cells.hpp"
 #include "kinetic/collision_sampling.hpp"
 #include "kinetic/free_flight.hpp"
 #include "kinetic/particles.hpp"
 
 namespace shaker::kinetic {
+
+static_assert(ParticleSolver<Simulation>);
 
 namespace {
 

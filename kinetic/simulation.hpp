@@ -1,14 +1,5 @@
-// Public face of the DSMC, shaped like md::Simulation so the driver runs either: a run is advanced
-// to a time, after which every simulator is at that time and can be read; sampling and output are
-// the driver's. One step [a, b], in this fixed order (symmetric splitting, docs/dsmc.md):
-//   1. free flight   to the midpoint (a + b)/2: exact parabolas with plate impacts (core's contact
-//                    search and Walton rule), the lid and the periodic sides
-//   2. sort          into collision cells at the midpoint (canonical order: cell, then identity)
-//   3. collide       per cell for the whole step b - a: majorant sampling, Boltzmann or Enskog,
-//                    core's Walton rule
-//   4. free flight   to b (merged with the next step's first half unless b is a stop)
-// Sampling happens at the stops the driver chooses (advance_to), never inside a step. The
-// symmetric order makes the time-step error second order (docs/dsmc.md, convergence).
+// Public face of the DSMC: its counters, its checkpoint state and the Simulation the driver runs,
+// a particle solver (core/particle_solver.hpp) advanced in fixed time steps.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -63,33 +54,44 @@ struct DsmcState {
   Counters counters;
 };
 
+// A particle solver (the contract is core/particle_solver.hpp). One step [a, b], in this fixed
+// order (symmetric splitting, docs/dsmc.md):
+//   1. free flight   to the midpoint (a + b)/2: exact parabolas with plate impacts (core's contact
+//                    search and Walton rule), the lid and the periodic sides
+//   2. sort          into collision cells at the midpoint (canonical order: cell, then identity)
+//   3. collide       per cell for the whole step b - a: majorant sampling, Boltzmann or Enskog,
+//                    core's Walton rule
+//   4. free flight   to b (merged with the next step's first half unless b is a stop)
+// Steps lie on the grid k * time_step; a step that a stop t falls inside is split there into two
+// steps, each with its own midpoint collision phase. Sampling happens at the stops the driver
+// chooses, never inside a step. The symmetric order makes the time-step error second order
+// (docs/dsmc.md, convergence).
 class Simulation {
  public:
-  // Starts from `state`. Throws std::invalid_argument on invalid parameters, a simulator outside
-  // the box (or below the plate), or a non-finite state. Overlaps are allowed (no excluded
-  // volume in DSMC).
+  using Params = DsmcParams;
+  using State = DsmcState;
+  using Counters = kinetic::Counters;
+
+  // Throws std::invalid_argument on invalid parameters, a simulator outside the box (or below
+  // the plate), or a non-finite state. Overlaps are allowed (no excluded volume in DSMC).
   Simulation(const DsmcParams& params, DsmcState state);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Runs steps until time t (steps on the grid k * time_step; a step that t falls inside is split
-  // there into two steps, each with its own midpoint collision phase). Afterwards
-  // every simulator is at t and the object behaves exactly like Simulation(params, export_state()).
   void advance_to(double t);
 
   double time() const;
-  const std::vector<GrainState>& grains() const;  // identity order, at time()
+  const std::vector<GrainState>& grains() const;  // identity order
   const EnergyBudget& budget() const;
   const Counters& counters() const;
-  // kinetic (translational), rotational, potential energies of all grains (simulator sums times
-  // the weight), at time()
+  // Simulator sums times the weight.
   double kinetic_energy() const;
   double rotational_energy() const;
   double potential_energy() const;
 
-  // Called at every simulator collision with the height of the contact point (Boltzmann: the
-  // pair's mid-height; Enskog: r_i - n/2). One call stands for `weight` grain collisions.
+  // The contact height is the pair's mid-height (Boltzmann) or r_i - n/2 (Enskog); one call
+  // stands for `weight` grain collisions.
   void set_collision_observer(std::function<void(double z)> observer);
 
   // Continues from `state` exactly as Simulation(params(), state) would, keeping the collision
@@ -97,7 +99,6 @@ class Simulation {
   // the simulators at every exchange). Throws like the constructor.
   void restart(DsmcState state);
 
-  // The whole state at time(), for checkpoints.
   DsmcState export_state() const;
 
   const DsmcParams& params() const;

@@ -3,9 +3,12 @@
 
 #include <utility>
 
+#include "core/particle_solver.hpp"
 #include "md/engine.hpp"
 
 namespace shaker::md {
+
+static_assert(ParticleSolver<Simulation>);
 
 struct Simulation::Impl {
   std::unique_ptr<Engine> engine;

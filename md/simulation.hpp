@@ -1,5 +1,5 @@
-// Public face of the event-driven MD: a run is advanced to a time, after which every grain is
-// synchronised to that time and can be read; the driver does sampling and output, not the engine.
+// Public face of the event-driven MD: its counters, its checkpoint state and the Simulation the
+// driver runs, a particle solver (core/particle_solver.hpp) behind which md/engine.hpp works.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -36,30 +36,31 @@ struct MDState {
   Counters counters;
 };
 
+// A particle solver (the contract is core/particle_solver.hpp): events are executed exactly, in
+// time order, so advance_to(t) leaves every grain at t with no time-step error.
 class Simulation {
  public:
-  // Starts from `state` (grains synchronised at state.time). Throws std::invalid_argument when
-  // two grains overlap or a grain lies outside the box.
+  using Params = MDParams;
+  using State = MDState;
+  using Counters = md::Counters;
+
+  // Throws std::invalid_argument when two grains overlap or a grain lies outside the box.
   Simulation(const MDParams& params, MDState state);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  // Executes every event with time <= t, then brings every grain to time t. Deterministic: the
-  // same params and state always give the same events.
   void advance_to(double t);
 
   double time() const;
-  const std::vector<GrainState>& grains() const;  // synchronised to time()
+  const std::vector<GrainState>& grains() const;
   const EnergyBudget& budget() const;
   const Counters& counters() const;
-  // kinetic (translational), rotational, potential energies of the current (synchronised) state
   double kinetic_energy() const;
   double rotational_energy() const;
   double potential_energy() const;
-
-  // Called at every grain-grain collision with the height of the contact point.
   void set_collision_observer(std::function<void(double z)> observer);
+  MDState export_state() const;
 
   // Incremental changes at one instant, for the hybrid's band (the contract is in md/engine.hpp):
   // run_to(t) executes the events up to t without synchronising (grains() and the energies stay
@@ -76,10 +77,6 @@ class Simulation {
   GrainState remove(std::size_t ext);
   std::size_t insert(const GrainState& g);
   void set_motion(std::size_t ext, const Vec3& v, const Vec3& w);
-
-  // The whole state at time(), for checkpoints; Simulation(params, export_state()) continues the
-  // run with exactly the same events as this object would.
-  MDState export_state() const;
 
  private:
   struct Impl;
