@@ -51,10 +51,11 @@ struct Rates {
 };
 
 // Advances in chunks of `chunk` simulated time until `seconds` of wall time have passed.
-Rates measure(Engine& e, double chunk, double seconds) {
-  const Counters c0 = e.live_counters();
+Rates measure(FullEngine& e, double chunk, double seconds) {
+  const EngineProbe& probe = e.probe();
+  const Counters c0 = probe.live_counters();
   const EngineStats s0 = e.stats();
-  const double t0 = e.now();
+  const double t0 = probe.now();
   const auto w0 = Clock::now();
   double t = t0;
   while (seconds_since(w0) < seconds) {
@@ -64,7 +65,7 @@ Rates measure(Engine& e, double chunk, double seconds) {
   Rates r;
   r.wall = seconds_since(w0);
   r.sim_time = t - t0;
-  const Counters& c = e.live_counters();
+  const Counters& c = probe.live_counters();
   r.counters = c;
   r.counters.events -= c0.events;
   r.counters.grain_collisions -= c0.grain_collisions;
@@ -93,10 +94,10 @@ void report(const char* name, const Rates& r) {
 }
 
 // Cost of the rebuild every advance_to performs (synchronise, re-sort, predict every grain).
-void report_rebuild(Engine& e) {
+void report_rebuild(FullEngine& e) {
   const auto w0 = Clock::now();
   const int reps = 10;
-  for (int k = 0; k < reps; ++k) e.advance_to(e.now());
+  for (int k = 0; k < reps; ++k) e.advance_to(e.probe().now());
   std::printf("%-34s   advance_to rebuild: %.1f ms (%.0f ns per grain)\n", "",
               1e3 * seconds_since(w0) / reps,
               1e9 * seconds_since(w0) / reps / static_cast<double>(e.stats().grains));

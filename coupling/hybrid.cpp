@@ -14,6 +14,7 @@
 #include "core/particle_solver.hpp"
 #include "kinetic/collision_cells.hpp"
 #include "kinetic/random.hpp"
+#include "md/engine.hpp"
 
 namespace shaker::hybrid {
 
@@ -219,7 +220,7 @@ struct Simulation::Impl {
       md->advance_to(t);
       md_ids.erase(std::remove(md_ids.begin(), md_ids.end(), std::int64_t{-1}), md_ids.end());
     } else {
-      md->run_to(t);
+      md->incremental().run_to(t);
     }
     dsmc->advance_to(t);
     all_valid = false;
@@ -229,6 +230,7 @@ struct Simulation::Impl {
   // the two populations, then every grain past the band's far edge changes owner.
   void exchange() {
     ++band.exchanges;
+    md::IncrementalEngine& mdi = md->incremental();  // the MD is read and changed at the exchange time
     kinetic::DsmcState ds = dsmc->export_state();
     if (ds.resting.empty()) ds.resting.assign(ds.grains.size(), 0);
     bool dsmc_changed = false;
@@ -240,9 +242,9 @@ struct Simulation::Impl {
     const double z_cut = h * std::floor(z_min / h);
     std::vector<std::size_t> ext;
     std::vector<GrainState> near;
-    for (std::size_t e = 0; e < md->external_count(); ++e) {
-      if (!md->present(e) || md->resting_now(e)) continue;
-      const GrainState g = md->grain_now(e);
+    for (std::size_t e = 0; e < mdi.external_count(); ++e) {
+      if (!mdi.present(e) || mdi.resting_now(e)) continue;
+      const GrainState g = mdi.grain_now(e);
       if (g.r.z() < z_cut) continue;
       ext.push_back(e);
       near.push_back(g);
@@ -256,7 +258,7 @@ struct Simulation::Impl {
       if (band.cross_collisions != n0) {
         dsmc_changed = true;
         for (std::size_t k = 0; k < near.size(); ++k)
-          if (near[k].v != before[k].v || near[k].w != before[k].w) md->set_motion(ext[k], near[k].v, near[k].w);
+          if (near[k].v != before[k].v || near[k].w != before[k].w) mdi.set_motion(ext[k], near[k].v, near[k].w);
       }
     }
     // Up: MD grains above the band go to the DSMC.
@@ -264,7 +266,7 @@ struct Simulation::Impl {
     std::vector<std::int64_t> up_ids;
     for (std::size_t k = 0; k < near.size(); ++k) {
       if (!(near[k].r.z() > p.band_top)) continue;
-      up.push_back(md->remove(ext[k]));
+      up.push_back(mdi.remove(ext[k]));
       up_ids.push_back(md_ids[ext[k]]);
       md_ids[ext[k]] = -1;
     }
@@ -276,7 +278,7 @@ struct Simulation::Impl {
     nd.counters = ds.counters;
     nd.rng = ds.rng;
     std::vector<std::int64_t> nd_ids;
-    const auto clear = [&](const Vec3& r) { return md->clear_at(r); };
+    const auto clear = [&](const Vec3& r) { return mdi.clear_at(r); };
     for (std::size_t k = 0; k < ds.grains.size(); ++k) {
       GrainState g = ds.grains[k];
       bool handed = false;
@@ -293,7 +295,7 @@ struct Simulation::Impl {
         }
       }
       if (handed) {
-        if (md->insert(g) != md_ids.size())  // md_ids mirrors the MD's external indices
+        if (mdi.insert(g) != md_ids.size())  // md_ids mirrors the MD's external indices
           throw std::logic_error("hybrid: the MD's grain indices and the band's ids disagree");
         md_ids.push_back(dsmc_ids[k]);
         ++band.to_md;

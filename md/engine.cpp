@@ -107,7 +107,7 @@ struct RestingNeighbour {
 };
 
 template <bool kBed, bool kRough>
-class EngineT final : public Engine {
+class EngineT final : public FullEngine {
  public:
   EngineT(const MDParams& p, MDState s) : p_(p), state_(std::move(s)) {
     validate_params(p_);
@@ -1230,7 +1230,7 @@ class EngineT final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_engine(const MDParams& params, MDState state) {
+std::unique_ptr<FullEngine> make_engine(const MDParams& params, MDState state) {
   const bool rough = params.collision.rough();
   if (params.geometry == Geometry::vibrated_bed) {
     if (rough) return std::make_unique<EngineT<true, true>>(params, std::move(state));

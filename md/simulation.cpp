@@ -11,7 +11,7 @@ namespace shaker::md {
 static_assert(ParticleSolver<Simulation>);
 
 struct Simulation::Impl {
-  std::unique_ptr<Engine> engine;
+  std::unique_ptr<FullEngine> engine;
   double K = 0.4;
   double g = 0.0;
 };
@@ -54,16 +54,7 @@ double Simulation::potential_energy() const {
   return e;
 }
 
-void Simulation::run_to(double t) { impl_->engine->run_to(t); }
-double Simulation::now() const { return impl_->engine->now(); }
-std::size_t Simulation::external_count() const { return impl_->engine->external_count(); }
-bool Simulation::present(std::size_t ext) const { return impl_->engine->present(ext); }
-GrainState Simulation::grain_now(std::size_t ext) const { return impl_->engine->grain_now(ext); }
-bool Simulation::resting_now(std::size_t ext) const { return impl_->engine->resting_now(ext); }
-bool Simulation::clear_at(const Vec3& r) const { return impl_->engine->clear_at(r); }
-GrainState Simulation::remove(std::size_t ext) { return impl_->engine->remove(ext); }
-std::size_t Simulation::insert(const GrainState& g) { return impl_->engine->insert(g); }
-void Simulation::set_motion(std::size_t ext, const Vec3& v, const Vec3& w) { impl_->engine->set_motion(ext, v, w); }
+IncrementalEngine& Simulation::incremental() { return impl_->engine->incremental(); }
 
 void Simulation::set_collision_observer(std::function<void(double z)> observer) {
   impl_->engine->set_collision_observer(std::move(observer));

@@ -36,6 +36,8 @@ struct MDState {
   Counters counters;
 };
 
+class IncrementalEngine;
+
 // A particle solver (the contract is core/particle_solver.hpp): events are executed exactly, in
 // time order, so advance_to(t) leaves every grain at t with no time-step error.
 class Simulation {
@@ -62,21 +64,9 @@ class Simulation {
   void set_collision_observer(std::function<void(double z)> observer);
   MDState export_state() const;
 
-  // Incremental changes at one instant, for the hybrid's band (the contract is in md/engine.hpp):
-  // run_to(t) executes the events up to t without synchronising (grains() and the energies stay
-  // at the last advance_to); the grains are then read and changed by external index at now().
-  // The next advance_to drops the removed grains from grains() (the others keep their order,
-  // inserted ones last).
-  void run_to(double t);
-  double now() const;
-  std::size_t external_count() const;
-  bool present(std::size_t ext) const;
-  GrainState grain_now(std::size_t ext) const;
-  bool resting_now(std::size_t ext) const;
-  bool clear_at(const Vec3& r) const;
-  GrainState remove(std::size_t ext);
-  std::size_t insert(const GrainState& g);
-  void set_motion(std::size_t ext, const Vec3& v, const Vec3& w);
+  // The engine's incremental changes at one instant, for the hybrid's band (md/engine.hpp):
+  // after its run_to(t), grains() and the energies stay at the last advance_to until the next.
+  IncrementalEngine& incremental();
 
  private:
   struct Impl;

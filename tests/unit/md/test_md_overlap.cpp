@@ -30,25 +30,26 @@ void run_checked(const Case& c, std::uint64_t events) {
   MDState s = test::lattice_state(n, width, width, c.amplitude + 0.55, 59.0, 1.02, 1.0,
                                   c.mu > 0.0 ? 1.0 : 0.0, 7);
   auto eng = make_engine(p, s);
-  const double e_start = eng->total_energy_now();
+  EngineProbe& probe = eng->probe();
+  const double e_start = probe.total_energy_now();
   double worst_pair = -1.0, worst_plate = -1.0;
   for (std::uint64_t k = 0; k < events; ++k) {
-    ASSERT_TRUE(eng->step()) << c.name << ": ran out of events at " << k;
-    const OverlapReport r = eng->overlaps();
+    ASSERT_TRUE(probe.step()) << c.name << ": ran out of events at " << k;
+    const OverlapReport r = probe.overlaps();
     worst_pair = std::max(worst_pair, r.pair);
     worst_plate = std::max(worst_plate, r.plate);
     ASSERT_LT(r.pair, 1e-9) << c.name << ": grains " << r.i << ", " << r.j << " overlap by "
-                            << r.pair << " after event " << k << " at t = " << eng->now();
+                            << r.pair << " after event " << k << " at t = " << probe.now();
     ASSERT_LT(r.plate, 1e-9) << c.name << ": grain " << r.k << " is " << r.plate
                              << " below the plate after event " << k;
   }
-  const double drift = eng->total_energy_now() - e_start - test::budget_balance(eng->live_budget());
-  EXPECT_LT(std::fabs(drift), 1e-9 * (std::fabs(e_start) + eng->live_budget().injected))
+  const double drift = probe.total_energy_now() - e_start - test::budget_balance(probe.live_budget());
+  EXPECT_LT(std::fabs(drift), 1e-9 * (std::fabs(e_start) + probe.live_budget().injected))
       << c.name;
-  const Counters& cnt = eng->live_counters();
+  const Counters& cnt = probe.live_counters();
   std::printf("[%s] t = %.3f  coll %llu plate %llu cross %llu tc %llu rest %llu repairs %llu  "
               "worst overlap %.2e plate %.2e\n",
-              c.name, eng->now(), static_cast<unsigned long long>(cnt.grain_collisions),
+              c.name, probe.now(), static_cast<unsigned long long>(cnt.grain_collisions),
               static_cast<unsigned long long>(cnt.plate_collisions),
               static_cast<unsigned long long>(cnt.cell_crossings),
               static_cast<unsigned long long>(cnt.tc_elastic),
