@@ -1,19 +1,6 @@
 // The event loop of the MD: one pending event per grain (lazily invalidated through per-grain
 // stamps), predicted from exact free flight, executed with the shared Walton rule, for the
 // vibrated bed (gravity, plate, lid, resting mode) or the periodic cube, rough or smooth.
-//
-// Invariant that makes one event per grain enough (as in Donev, Torquato & Stillinger, J. Comput.
-// Phys. 202, 737 (2005)): for every pair of neighbouring grains, the earlier of their two pending
-// events is no later than their next contact. A prediction of grain i scans all its neighbours, so
-// it establishes this for every pair containing i; a trajectory change of j re-predicts j; an
-// event of k whose partner changed since the prediction (stamp mismatch) is stale and is turned
-// into a re-prediction when popped. Cell crossings do not change a trajectory, so after one only
-// the 9 newly adjacent cells are scanned and the best contact found so far is kept (when its
-// partner is unchanged).
-//
-// Resting grains (vibrated bed) move with the plate and predict no contacts themselves; every
-// change that puts a resting grain next to a free grain (rest start, a resting grain changing
-// cell) re-predicts those free grains, whose scans search the pair with awake_resting_contact.
 #include "md/engine.hpp"
 
 #include <algorithm>
@@ -106,6 +93,18 @@ struct RestingNeighbour {
   double sx, sy, sz;
 };
 
+// Invariant that makes one event per grain enough (as in Donev, Torquato & Stillinger, J. Comput.
+// Phys. 202, 737 (2005)): for every pair of neighbouring grains, the earlier of their two pending
+// events is no later than their next contact. A prediction of grain i scans all its neighbours, so
+// it establishes this for every pair containing i; a trajectory change of j re-predicts j; an
+// event of k whose partner changed since the prediction (stamp mismatch) is stale and is turned
+// into a re-prediction when popped. Cell crossings do not change a trajectory, so after one only
+// the 9 newly adjacent cells are scanned and the best contact found so far is kept (when its
+// partner is unchanged).
+//
+// Resting grains (vibrated bed) move with the plate and predict no contacts themselves; every
+// change that puts a resting grain next to a free grain (rest start, a resting grain changing
+// cell) re-predicts those free grains, whose scans search the pair with awake_resting_contact.
 template <bool kBed, bool kRough>
 class EngineT final : public FullEngine {
  public:
