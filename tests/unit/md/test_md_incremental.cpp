@@ -115,7 +115,7 @@ TEST(MdIncremental, ManyChangesInADenseRoughBedNeverOverlap) {
     worst = std::max(worst, run_checked(*e, t));
     // remove the first present free grain from a random start
     const std::size_t n = band.external_count();
-    for (std::size_t k = 0, s0 = static_cast<std::size_t>(u(rng) * n); k < n; ++k) {
+    for (std::size_t k = 0, s0 = static_cast<std::size_t>(u(rng) * static_cast<double>(n)); k < n; ++k) {
       const std::size_t x = (s0 + k) % n;
       if (band.present(x) && !band.resting_now(x)) {
         moved_in -= energy(band.remove(x));
@@ -134,7 +134,7 @@ TEST(MdIncremental, ManyChangesInADenseRoughBedNeverOverlap) {
       ++inserted;
       break;
     }
-    for (std::size_t k = 0, s0 = static_cast<std::size_t>(u(rng) * band.external_count()); k < band.external_count(); ++k) {
+    for (std::size_t k = 0, s0 = static_cast<std::size_t>(u(rng) * static_cast<double>(band.external_count())); k < band.external_count(); ++k) {
       const std::size_t x = (s0 + k) % band.external_count();
       if (band.present(x) && !band.resting_now(x)) {
         const double before = energy(band.grain_now(x));
