@@ -1,23 +1,5 @@
 // The event calendar: a calendar queue (after G. Paul, J. Comput. Phys. 221, 615 (2007)) holding
 // at most one pending event per grain, with O(1) insert, erase and pop-min on average.
-//
-// Why this structure. The engine keeps exactly one pending event per grain, invalidated lazily,
-// so the queue holds ~N entries and each executed event does one pop and one to three
-// reschedules. A binary heap costs O(log N) cache-missing steps per operation (17 levels at
-// N = 1e5). Here time is cut into buckets of width w: bucket b of the current "year" holds the
-// events in [t0 + b w, t0 + (b+1) w) as an unsorted doubly linked list (O(1) insert/erase); events
-// beyond the year wait in an overflow list. Only the current bucket is ordered, as a small binary
-// heap, so pop-min touches a handful of entries. w is chosen so that a bucket holds about
-// `kPerBucket` events (from the initial spread of event times, then from the measured event rate
-// at each year roll-over, when all buckets are empty and changing w is free).
-//
-// Determinism: the pop order is exactly ascending (time, id) whatever w and the bucket count are,
-// since bucket indices are a monotone function of time and the current bucket is a heap keyed on
-// (time, id). So tuning never changes a run.
-//
-// Memory layout: the per-id fields (key, qnext, qprev, qwhere) live in the caller's per-grain
-// record (any Node type with those members), so that an event touches one cache line for the
-// grain's whole bookkeeping instead of one per array.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -32,6 +14,23 @@ struct CalendarNode {
   std::int32_t qnext = -1, qprev = -1, qwhere = -2;
 };
 
+// Why this structure. The engine keeps exactly one pending event per grain, invalidated lazily, so
+// the queue holds ~N entries and each executed event does one pop and one to three reschedules. A
+// binary heap costs O(log N) cache-missing steps per operation. Here time is cut into buckets of
+// width w: bucket b of the current "year" holds the events in [t0 + b w, t0 + (b+1) w) as an
+// unsorted doubly linked list (O(1) insert/erase); events beyond the year wait in an overflow list.
+// Only the current bucket is ordered, as a small binary heap, so pop-min touches a handful of
+// entries. w is chosen so that a bucket holds about `kPerBucket` events (from the initial spread of
+// event times, then from the measured event rate at each year roll-over, when all buckets are empty
+// and changing w is free).
+//
+// Determinism: the pop order is exactly ascending (time, id) whatever w and the bucket count are,
+// since bucket indices are a monotone function of time and the current bucket is a heap keyed on
+// (time, id). So tuning never changes a run.
+//
+// Memory layout: the per-id fields (key, qnext, qprev, qwhere) live in the caller's per-grain
+// record (any Node type with those members), so that an event touches one cache line for the
+// grain's whole bookkeeping instead of one per array.
 template <class Node = CalendarNode>
 class EventCalendar {
  public:

@@ -1,7 +1,7 @@
 // An allocator that asks Linux for transparent huge pages for large arrays (the engine's
 // per-grain records and cell heads): the event loop reads them at random, and with 4 kB pages
-// most of those reads also miss the TLB (measured: ~150 ns per random read over 16 MB in the
-// development VM). Small allocations and other systems use the ordinary heap.
+// most of those reads would also miss the TLB. Small allocations and other systems use the
+// ordinary heap.
 #pragma once
 #include <cstddef>
 #include <cstdlib>
