@@ -32,10 +32,10 @@ struct OverlapReport {
   int k = -1;
 };
 
-// The run contract, all md::Simulation needs for a run (the contract itself is
-// core/particle_solver.hpp): advance_to(t) executes the events with time <= t, then synchronises
-// every grain to t and rebuilds the calendar from that state. One virtual call per advance; the
-// event loop inside is the variant's own code.
+// The run face, all md::Simulation needs for a run (whose contract is core/particle_solver.hpp):
+// advance_to(t) executes the events with time <= t, then synchronises every grain to t and
+// rebuilds the calendar from that state. One virtual call per advance; the event loop inside is
+// the variant's own code.
 class Engine {
  public:
   virtual ~Engine() = default;
