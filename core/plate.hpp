@@ -1,5 +1,5 @@
 // The sinusoidally oscillating plate z_p(t) = A sin(omega t) and the search for a grain's
-// earliest contact with it (PHYSICS.md section 4), which provably finds the earliest root.
+// earliest contact with it (docs/physics.md §3), which provably finds the earliest root.
 #pragma once
 #include <cmath>
 #include <optional>

@@ -1,4 +1,4 @@
-// Accumulates the paper's measurements (PHYSICS.md section 5) from snapshots of the grains taken
+// Accumulates the paper's measurements (docs/physics.md §7) from snapshots of the grains taken
 // at fixed phases of the cycle, in horizontal slabs, with one-standard-error bars from block
 // (batch) averages over cycles. Mergeable across independent replicas.
 //
@@ -96,7 +96,7 @@ struct ProfileGrid {
   int vdf_fine_bins = 1024;  // fine velocity bins per (phase, slab, component) behind the c_x VDF
 };
 
-// Fields of INTERFACE.md's /profiles, each [nphases][nz] flattened row-major (phase major).
+// Fields of /profiles (docs/output.md), each [nphases][nz] flattened row-major (phase major).
 struct Profiles {
   std::vector<double> z, phase;  // bin centres; phases are filled in by the caller
   std::vector<double> nu, T, Tx, Tz, gamma3, gamma4;
@@ -197,7 +197,7 @@ class ProfileSampler {
   profile_detail::Cell pooled(int phase, int slab) const;
 };
 
-// Periodic-cube time series (INTERFACE.md /timeseries), unit mass and diameter, K = 4I/(m sigma^2):
+// Periodic-cube time series (/timeseries, docs/output.md), unit mass and diameter, K = 4I/(m sigma^2):
 //   T_translational = <|v - <v>|^2>/3
 //   T_rotational    = I <|w|^2>/3, I = K/4 (w itself, no mean spin subtracted)
 //   a2 = <C^4>/<C^4>_MB - 1 = <C^4>/(15 T^2) - 1 = (3/5) <C^4>/<C^2>^2 - 1,

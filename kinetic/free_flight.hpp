@@ -1,5 +1,5 @@
 // Phase 1 of a DSMC step: exact free flight of one simulator over [t0, t1] with the plate, the lid
-// and the periodic sides (PHYSICS.md section 4). Gravity gives a parabola; the plate contact is
+// and the periodic sides (docs/physics.md §3). Gravity gives a parabola; the plate contact is
 // found by core's plate_contact_search (the same provably-earliest search MD uses) and executed
 // by core's collide_plate; the lid is elastic and smooth; a grain that stops on the plate rides
 // with it (the resting mode, as in MD) until the plate pulls away faster than g.

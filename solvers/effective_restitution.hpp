@@ -7,7 +7,7 @@
 // driven). e_eff is then defined by equal translational dissipation:
 //   (1 - e_eff^2) <g_n^2> / 4 = <-dE_tr>     (collision-weighted averages, g_n the approach speed).
 // For constant beta it reduces to the closed form of Huthmann & Zippelius / Luding et al.:
-//   1 - e_eff^2 = 4 (A - B^2/C)   (PHYSICS.md section 7).
+//   1 - e_eff^2 = 4 (A - B^2/C)   (docs/physics.md §8).
 //
 // restitution_from_cooling_run: calibration from an MD cooling run (periodic_cube output of
 // `shaker run`): the late-time translational temperature is fitted with Haff's law,

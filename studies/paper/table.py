@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The paper's numbers (PHYSICS.md section 6) beside ours, computed from a results folder of
+"""The paper's numbers (docs/physics.md §9) beside ours, computed from a results folder of
 studies/paper/run.sh, as a markdown table for docs/validation.md.
 Usage: table.py [OUTDIR ...] [> table.md]   (default OUTDIR: studies/paper/out); one column of
 ours per OUTDIR (e.g. out_w200 out: the paper's width beside the reduced one)

@@ -1,5 +1,5 @@
 // Unit tests of the Walton collision rule: restitution laws, and the conservation laws and
-// coefficient definitions (v_n* = -e v_n, v_s* = -beta v_s) that fix the signs of PHYSICS.md §3.
+// coefficient definitions (v_n* = -e v_n, v_s* = -beta v_s) that fix the signs of docs/physics.md §2.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -12,7 +12,7 @@ TEST(Units, ScalesFromSigmaAndG) {
   const Units u(165e-6, 9.81);
   EXPECT_NEAR(u.velocity_unit(), std::sqrt(9.81 * 165e-6), 1e-15);
   EXPECT_NEAR(u.time_unit(), std::sqrt(165e-6 / 9.81), 1e-15);
-  // PHYSICS.md section 2: sqrt(g sigma) = 0.0402 m/s for sigma = 165 um.
+  // docs/physics.md §1: sqrt(g sigma) = 0.0402 m/s for sigma = 165 um.
   EXPECT_NEAR(u.velocity_unit(), 0.0402, 5e-5);
   EXPECT_DOUBLE_EQ(u.seconds_from_time(u.time_from_seconds(0.37)), 0.37);
   EXPECT_DOUBLE_EQ(u.velocity_from_ms(u.velocity_to_ms(3.5)), 3.5);

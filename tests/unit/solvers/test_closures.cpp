@@ -1,5 +1,5 @@
 // Closures: limits that are known exactly (elastic Enskog, dilute elastic gas), Haff's cooling
-// rate of PHYSICS.md section 7, the equation of state and its inverse, g0 and its slope.
+// rate of docs/physics.md §8, the equation of state and its inverse, g0 and its slope.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -73,7 +73,7 @@ TEST(Closures, DiluteDensityGradientCoefficient) {
 }
 
 // Gamma = (3/2) n T zeta with Haff's zeta = (4/3) sqrt(pi) (1 - e^2) g0 n sqrt(T) (1 + 3 a2/16),
-// a2 from van Noije & Ernst (PHYSICS.md section 7); Lun et al. drop the a2 factor.
+// a2 from van Noije & Ernst (docs/physics.md §8); Lun et al. drop the a2 factor.
 TEST(Closures, CoolingRateIsHaffs) {
   for (double nu : {1e-3, 0.1, 0.3}) {
     const double e = 0.8, T = 7.0, n = 6 * nu / kPi;

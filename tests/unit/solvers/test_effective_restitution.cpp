@@ -16,7 +16,7 @@ using namespace shaker;
 using namespace shaker::hydro;
 
 // With beta = beta0 in every collision (mu huge) and constant e, the balance gives the
-// Huthmann-Zippelius ratio R = B/C and 1 - e_eff^2 = 4 (A - B^2/C) (PHYSICS.md section 7).
+// Huthmann-Zippelius ratio R = B/C and 1 - e_eff^2 = 4 (A - B^2/C) (docs/physics.md §8).
 TEST(EffectiveRestitution, ConstantBetaClosedForm) {
   for (double beta0 : {-0.5, 0.0, 0.35, 0.9}) {
     CollisionParams c;

@@ -76,7 +76,7 @@ TEST(DsmcCooling, HaffEnskog) { check_haff(CollisionModel::enskog, 0.2, 10000, 0
 // a2 over collisions 10 to 40 per grain, after the relaxation of the initial Maxwellian, per
 // replica. Tolerance: 4 standard errors of the replica mean plus the truncation error of the first
 // Sonine approximation, max(15% of a2, 0.004): accurate solutions of the Boltzmann equation differ
-// from it by about 10% (PHYSICS.md section 7; Santos & Montanero, Granular Matter 11, 157 (2009),
+// from it by about 10% (docs/physics.md §8; Santos & Montanero, Granular Matter 11, 157 (2009),
 // doi:10.1007/s10035-009-0132-8), and by a few 1e-3 where a2 crosses zero (e ~ 0.7), where a3 is
 // of the same order.
 class DsmcSonine : public ::testing::TestWithParam<double> {};
@@ -107,10 +107,10 @@ INSTANTIATE_TEST_SUITE_P(Restitution, DsmcSonine, ::testing::Values(0.5, 0.6, 0.
 // to h + sqrt(1 + h^2) (Maxwellian theory of Luding et al.). Measured in the scaled HCS: the
 // average of the ratio over collisions 40 to 80 per grain (the ratio relaxes slowly for weak
 // roughness: about 15 collisions at beta = -0.5), per replica. Tolerance: 4 standard errors plus
-// 10%, the documented error of the Maxwellian approximation at intermediate beta (PHYSICS.md
-// section 7 quotes up to 5-8%; Santos, Kremer & dos Santos, Phys. Fluids 23, 030604 (2011),
-// doi:10.1063/1.3558876, find the same with the Sonine correction; at e = 0.7, beta = 0 we
-// measure -9%).
+// 10%, the documented error of the Maxwellian approximation at intermediate beta (up to 5-8%,
+// docs/physics.md §8; Santos, Kremer & dos Santos, Phys. Fluids 23, 030604 (2011),
+// doi:10.1063/1.3558876, find the same with the Sonine correction; the measured deviations are in
+// docs/validation.md).
 struct RoughCase {
   double e, beta;
 };
