@@ -1,5 +1,6 @@
-// Phase 2 of a DSMC step: the collision cells and the sort of the simulators into them.
-//
+// Phase 2 of a DSMC step: the collision cells and the sort of the simulators into them
+// (docs/dsmc.md §1).
+
 // Cells are columns (nx x ny, periodic) times layers. In the vibrated bed the layers follow the
 // plate: layer 0 starts at z_p(t) + 1/2, the lowest height a centre can have, so no cell is cut by
 // the plate and every cell's volume is the volume its simulators' centres can occupy; the top

@@ -1,6 +1,6 @@
 // Phase 3 of a DSMC step: the grain-grain collisions of one time step, sampled cell by cell with a
-// provable majorant, and executed by core's Walton rule (collide_grains).
-//
+// provable majorant, and executed by core's Walton rule (collide_grains). Method: docs/dsmc.md §2.
+
 // Boltzmann (g0 = 1). In a cell of volume V holding N simulators of weight W the pair collision
 // rate is (W pi sigma^2 / V) sum_{pairs} |v_ij| (the |v12 . n| kernel integrated over the
 // approaching hemisphere). Candidates are generated at the majorant rate
@@ -16,7 +16,7 @@
 // velocity bounding box) holding every velocity of the cell, and R is enlarged after each
 // collision to cover the new velocities (a collision can move a velocity outside the ball,
 // especially for rough grains where spin converts into translation). A candidate whose ratio
-// exceeds 1 would be a bug; it is counted (majorant_misses) and stays 0 in every test.
+// exceeds 1 would be a bug; it is counted (majorant_misses).
 //
 // Partner choice (Boltzmann): the first simulator i is uniform in the cell; when sub-cells are on,
 // the cell is split into transient sub-cells holding about subcell_simulators each, and the
@@ -25,8 +25,8 @@
 // section 11.1). That keeps the rate and cuts the collision separation, i.e. the spurious
 // transport across the cell. With sub-cells the partner is never i's previous partner when another
 // simulator is available (Bird's rule against repeated collisions): in sub-cells of about two the
-// same pair would otherwise collide again and again, and those correlated re-collisions slowed
-// homogeneous cooling by 1.2% at e = 0.7 (measured, docs/dsmc.md).
+// same pair would otherwise collide again and again, and those correlated re-collisions slow
+// homogeneous cooling (docs/dsmc_results.md §6).
 //
 // Enskog (Frezzotti, Phys. Fluids 9, 1329 (1997), doi:10.1063/1.869248; Montanero & Santos,
 // PRE 54, 438 (1996), doi:10.1103/PhysRevE.54.438). Simulator i at r_i collides with a simulator
@@ -60,7 +60,7 @@ namespace shaker::kinetic {
 // A cell counts as coarse for the time step when dt exceeds this fraction of its local mean free
 // time 1/omega, omega = 4 sqrt(pi) n sigma^2 g0 sqrt(T) (T per degree of freedom), and coarse in
 // a direction when its edge exceeds the local mean free path lambda = 1/(sqrt(2) pi n sigma^2 g0)
-// times kCoarseCellFraction. See docs/dsmc.md for the measured errors behind these values.
+// times kCoarseCellFraction. See docs/dsmc_results.md §2 for the measured errors behind these values.
 inline constexpr double kCoarseStepFraction = 0.5;
 inline constexpr double kCoarseCellFraction = 1.0;
 

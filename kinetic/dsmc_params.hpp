@@ -48,14 +48,14 @@ struct DsmcParams {
   // at the lowest centre height z_p(t) + 1/2; the top layer is merged with the remainder under the
   // lid). periodic_cube: cell_height is the z edge, and an integer number of layers fits the cube.
   // Why whole layers by default: the bed is laterally homogeneous on average, and Enskog needs
-  // partner pools wide enough for molecular chaos (narrow cells make the same few partners collide
-  // again and again: measured collision-rate deficit 3% with 5 sigma cells, 37% with 0.25 sigma
-  // cubes, none with whole layers; docs/dsmc.md). Boltzmann keeps its locality with sub-cells.
+  // partner pools wide enough for molecular chaos: narrow cells make the same few partners collide
+  // again and again, whole layers do not (docs/dsmc_results.md §6). Boltzmann keeps its locality
+  // with sub-cells.
   double cell_width = 0.0;
   double cell_height = 0.5;
   // vibrated_bed: height of layer 0, the one on the plate, when > 0 (0: cell_height like the
   // others). For convergence studies that hold the layer at the plate fixed while refining the
-  // rest (docs/dsmc.md, "Convergence"); not a scene key.
+  // rest (docs/dsmc_results.md §2); not a scene key.
   double first_layer_height = 0.0;
 
   // Boltzmann partner choice: each cell is split into transient sub-cells holding about this

@@ -28,7 +28,7 @@ struct KnobReport {
 KnobReport check_knobs(const DsmcParams& p, double grains);
 
 // Reference states of the vibrated bed used by check_knobs, measured in the reference case (MD,
-// docs/dsmc.md): the dense layer (nu ~ 0.1 at T ~ 6, V_max = 13.7 sqrt(g sigma)) and the steady
+// docs/dsmc_results.md §4): the dense layer (nu ~ 0.1 at T ~ 6, V_max = 13.7 sqrt(g sigma)) and the steady
 // region above it (T ~ 9 at 40 sigma), temperatures in units of V_max^2 = (A omega)^2.
 inline constexpr double kBedBottomVolumeFraction = 0.1;
 inline constexpr double kBedBottomTemperature = 0.03;   // T / V_max^2 in the dense layer

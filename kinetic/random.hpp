@@ -1,11 +1,10 @@
 // The DSMC's random numbers: xoshiro256++ (Blackman & Vigna, ACM TOMS 47, 36 (2021),
 // doi:10.1145/3460772), seeded through splitmix64, with the few distributions the collision
 // sampling needs.
-//
+
 // Why not GSL here: the collision loop draws 4 to 6 numbers per candidate pair, and GSL's
-// gsl_rng_uniform is an indirect call per number (about 4x slower than this inlined generator in
-// bench_dsmc). More importantly the whole generator state is four 64-bit words: it goes into
-// DsmcState as plain numbers, so a checkpoint restores the stream bit for bit on any platform
+// gsl_rng_uniform is an indirect call per number, slower than this inlined generator. More
+// importantly the whole generator state is four 64-bit words: it goes into DsmcState as plain numbers, so a checkpoint restores the stream bit for bit on any platform
 // (GSL's state is an opaque, layout-dependent byte blob). GSL is still used for the initial
 // conditions (coupling/dsmc_setup), as MD does.
 #pragma once

@@ -1,6 +1,6 @@
 // The two backends behind one interface: the same problems, the same converged profiles (to the
 // solver tolerance), and clear failures with the residual history when settings are bad.
-//
+
 // Agreement bound: both stop when max|F| <= tol on the same scaled residual F, whose rows are
 // the energy balances divided by (an upper bound of) the Jacobian's diagonal. Near the root
 // u_a - u_b = J^-1 (F(u_a) - F(u_b)), so |u_a - u_b| <= 2 tol ||J^-1||; for this diagonally

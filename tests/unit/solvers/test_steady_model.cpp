@@ -1,6 +1,6 @@
 // The steady model against exact solutions, with the observed order of convergence.
-//
-// Three problems whose exact solutions are known in closed form (docs/hydro.md derives them):
+
+// Three problems whose exact solutions are known in closed form (docs/hydro.md §5 derives them):
 //  1. conduction only: Boltzmann limit, e = 1 (kappa* = 1, mu_D = 0, Gamma = 0), a heat flux Q
 //     through the top: q = Q everywhere and sqrt(T) = sqrt(T0) + Q/(2 c0) ln(xi/xi_b), c0 = 75/(64 sqrt(pi));
 //  2. the linear rise: Boltzmann limit, e = 0.8 (GD's kappa*, mu* of e), cooling switched off,
@@ -12,7 +12,7 @@
 //     potential mu_ex = (8 nu - 9 nu^2 + 3 nu^3)/(1 - nu)^3.
 // The scheme is second order, so on each refinement by 2 the error falls by 4. The observed order
 // p = log2(e_N / e_2N) is asserted in [1.8, 2.2]: on these smooth solutions the asymptotic range is
-// reached by N = 40 (the measured orders are 2.00 +- 0.01), so a wider window would hide a real loss
+// reached by N = 40 (docs/hydro_results.md §1), so a wider window would hide a real loss
 // of order (1.5 would mean an O(h) error somewhere) and a narrower one would test round-off.
 #include <gtest/gtest.h>
 

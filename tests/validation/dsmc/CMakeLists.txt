@@ -8,11 +8,11 @@ target_link_libraries(validate_dsmc PRIVATE shaker::kinetic shaker::coupling sha
                       GSL::gsl GTest::gtest GTest::gtest_main shaker_warnings)
 gtest_discover_tests(validate_dsmc DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 3600)
 
-# The reference case in dsmc mode beside MD (a measurement for docs/dsmc.md, not a test).
+# The reference case in dsmc mode beside MD (a measurement for docs/dsmc_results.md §4, not a test).
 add_executable(dsmc_reference_case dsmc_reference_case.cpp)
 target_link_libraries(dsmc_reference_case PRIVATE shaker::kinetic shaker::coupling shaker::md shaker::core
                       GSL::gsl hdf5::hdf5 shaker_warnings)
 
-# One run of the convergence test's driven bed with free knobs (side measurements in docs/dsmc.md).
+# One run of the convergence test's driven bed with free knobs (side measurements in docs/dsmc_results.md).
 add_executable(dsmc_bed_probe dsmc_bed_probe.cpp)
 target_link_libraries(dsmc_bed_probe PRIVATE shaker::kinetic shaker::core shaker_warnings)

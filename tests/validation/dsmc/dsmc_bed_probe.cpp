@@ -1,13 +1,13 @@
 // One run of the driven bed of the convergence test (validate_dsmc_convergence.cpp) with free
-// knobs, for side measurements in docs/dsmc.md (weight, time step and layer height studies).
+// knobs, for side measurements in docs/dsmc_results.md (weight, time step and layer height studies).
 // Not a test.
-//
+
 //   dsmc_bed_probe DT_PERIODS DZ CYCLES WARMUP SEED WEIGHT [GRAINS_PER_SIGMA2 = 3] [FIRST_LAYER = 0]
 //                  [PROFILE_FILE]
 //
 // FIRST_LAYER > 0 fixes the height of the layer on the plate (DsmcParams::first_layer_height).
 // PROFILE_FILE: also writes the volume fraction against height (0.05 sigma bins from -3 sigma,
-// averaged over 8 phases per cycle), two columns "z nu", for the profile figure of docs/dsmc.md.
+// averaged over 8 phases per cycle), two columns "z nu", for the profile figure of docs/dsmc_results.md §2.1.
 //
 // 25 x 25 sigma^2, the paper's forcing and grains, Boltzmann, whole-layer cells. Prints one line:
 // the knobs, grain-grain collisions per grain per cycle, grain-grain dissipation per grain per

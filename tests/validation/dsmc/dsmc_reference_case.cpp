@@ -1,9 +1,9 @@
 // The paper's reference case in `dsmc` mode (Enskog) beside the pure-MD reference, on one scene:
 // both solvers run the driver's schedule (transient cycles, then snapshots at the sampled phases
-// into core's ProfileSampler), and the program prints the speed-against-accuracy row of
-// docs/dsmc.md: profiles at a few heights, gamma4 averaged over the steady region, wall times.
+// into core's ProfileSampler), and the program prints the speed-against-accuracy table of
+// docs/dsmc_results.md §4: profiles at a few heights, gamma4 averaged over the steady region, wall times.
 // Not a test (its output is a measurement, not a pass/fail): run it by hand.
-//
+
 // Usage: dsmc_reference_case SCENE.toml [OUT_PREFIX] [--set KEY=VALUE]... [--dsmc KEY=VALUE]...
 //   --dsmc keys: collision=boltzmann|enskog, time_step (periods), cell_height, cell_width (sigma),
 //   subcell_simulators, weight. Writes OUT_PREFIX_md.h5 and OUT_PREFIX_dsmc.h5 (/profiles as the

@@ -1,8 +1,8 @@
 // Convergence of the DSMC: the error of a steady observable of a driven bed against the time step
 // and the cell height, with the observed orders from a fit, and the statistical noise against
 // simulators per cell. Writes dsmc_convergence.csv, dsmc_convergence.svg and dsmc_noise.csv into
-// $DSMC_REPORT_DIR (default: the working directory) for docs/dsmc.md ("Convergence and noise").
-//
+// $DSMC_REPORT_DIR (default: the working directory) for docs/dsmc_results.md §2-3.
+
 // Theory: the symmetric (Strang) splitting makes the time-step error of steady averages second
 // order, and the cell-averaged collision partners make the cell-size error second order
 // (Hadjiconstantinou, Phys. Fluids 12, 2634 (2000), doi:10.1063/1.1289393; Alexander, Garcia &
@@ -16,9 +16,8 @@
 // e0 = 0.9, mu = 0.5, beta0 = 0.35), Boltzmann, weight 1/4 (7500 simulators, so N_c ~ 15 even next
 // to the plate in 0.25 sigma layers). It is collision dominated: a hot dilute gas under a floating
 // layer at about 13 sigma above the plate (nu ~ 0.11, mean free path ~ 1 sigma, mean free time
-// ~ 0.2 periods), about 1.9 grain-grain collisions per grain per cycle. (The earlier dilute bed
-// with 2 grains per sigma^2 has 0.7 collisions per grain per cycle, its errors are mostly below
-// the noise in the asymptotic range, and its <z> is carried by long-lived high flights.)
+// ~ 0.2 periods), about 1.9 grain-grain collisions per grain per cycle. (A dilute bed hides the
+// order: its errors are mostly below the noise in the asymptotic range; docs/dsmc_results.md §2.2.)
 //
 // Observable: grain-grain collisions per grain per cycle, counted over the whole run (every step,
 // every phase), so its correlation time is that of the layer (a few cycles, not the long flights
@@ -62,7 +61,7 @@ constexpr double kPhi = 0.6180339887498949;
 constexpr double kWidth = 25.0;
 constexpr double kGrains = 1875.0;
 // Simulator weight: 1/4 here; DSMC_CONVERGENCE_WEIGHT overrides it for the long offline run of
-// docs/dsmc.md (the few-simulator error falls with the weight, the cost grows as 1/weight).
+// docs/dsmc_results.md §2.2 (the few-simulator error falls with the weight, the cost grows as 1/weight).
 double weight() {
   static const double w = [] {
     const char* e = std::getenv("DSMC_CONVERGENCE_WEIGHT");
@@ -407,22 +406,17 @@ TEST(DsmcConvergence, JointFitRecoversAKnownOrder) {
   }
 }
 
-// Expected: order 2 in both knobs (theory above). Measured (docs/dsmc.md), two independent
-// repetitions (DSMC_CONVERGENCE_SEED = 0, 1): time step 1.66 +- 0.17 and 1.65 +- 0.10 (merged
-// 1.64 +- 0.10; chi^2 with p fixed to 2: 13.5 on 4 dof), layer height 1.66 +- 0.11 and
-// 1.12 +- 0.11 (merged 1.40 +- 0.09; p = 2: chi^2 35, p = 1: chi^2 26). So neither order is 2
-// over the resolvable range (errors 0.5% - 5%), and the profile standard error of the cell-height
-// order is probably too small (the two repetitions differ by 3.4 of them: the free limit and p
-// are strongly correlated, and 6 replicas give each error bar only to ~30%). Part of the deficit
-// is the few-simulator error (~ dt W / dz; most likely the same pairs meeting again within a
-// step's collision phase, docs/dsmc.md), the rest the pre-asymptotic range. The asserts follow
-// from these statistics: the time-step order is resolved (standard error < 0.4), exceeds 1 by
-// more than 2 standard errors and 2 by less than 3; the cell-height order is held by the guard
-// (0.7, 3) with standard error < 0.4. A second time-step sweep at 0.4 of the weight, fitted
-// jointly with the first by X = X_inf + C dt^p + E W dt (joint_fit), removes the few-simulator
-// part: measured 1.96 +- 0.10 (chi^2 7.7 / 8; E = -0.07 +- 0.09), asserted resolved (standard
-// error < 0.3), within 3 standard errors of 2 and above 1 by more than 3. (Offline at weight
-// 0.05: 1.96 +- 0.09.) The cell-height order 2 is shown by CellHeightResolvedBed.
+// Expected: order 2 in both knobs (theory above). Measured (docs/dsmc_results.md §2.2, two
+// repetitions): neither single-sweep order reaches 2 over the resolvable range; part of the
+// deficit is the few-simulator error (~ dt W / dz, most likely the same pairs meeting again within
+// a step's collision phase), the rest the pre-asymptotic range, and 6 replicas give each error
+// bar only to about 30%. The asserts follow from these statistics: the time-step order is resolved
+// (standard error < 0.4), exceeds 1 by more than 2 standard errors and 2 by less than 3; the
+// cell-height order is held by the guard (0.7, 3) with standard error < 0.4. A second time-step
+// sweep at 0.4 of the weight, fitted jointly with the first by X = X_inf + C dt^p + E W dt
+// (joint_fit), removes the few-simulator part: asserted resolved (standard error < 0.3), within 3
+// standard errors of 2 and above 1 by more than 3. The cell-height order 2 is shown by
+// CellHeightResolvedBed.
 TEST(DsmcConvergence, TimeStepAndCellHeight) {
   const auto wall0 = std::chrono::steady_clock::now();
   const int replicas = 6, cycles = 200;
@@ -539,8 +533,7 @@ TEST(DsmcConvergence, TimeStepAndCellHeight) {
 // Sweep: dz = 0.35 ... 4 sigma (0.17 - 1.9 mean free paths) at dt = phi/32 periods, at two weights
 // (1/4 and 1/10), fitted jointly by X = X_inf + C dz^p + D W / dz (joint_fit): the few-simulator
 // term is measured, not assumed away, and p is the order of the cell-height error proper.
-// Expected: p = 2 (references above). Measured (docs/dsmc.md): 2.02 +- 0.15 (chi^2 23.2 / 12),
-// D = 0.009 +- 0.002 (seed set 1: 2.09 +- 0.17, chi^2 30.4 / 12); offline with 12 and 18 replicas at weights 0.05 and 1/4: 2.08 +- 0.10.
+// Expected: p = 2 (references above); measured in docs/dsmc_results.md §2.1.
 // Asserted: the order is resolved (standard error < 0.3), consistent with 2 within 3 standard
 // errors, and above 1 by more than 3.
 TEST(DsmcConvergence, CellHeightResolvedBed) {
