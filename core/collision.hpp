@@ -1,6 +1,6 @@
 // The Walton collision rule (docs/physics.md §2): one pure function for grain-grain impacts and
 // one for grain-plate impacts, shared by MD and DSMC so that the two agree by construction.
-//
+
 // Everything is inline: these run once per collision in both particle solvers, and inlining lets
 // the compiler drop the whole tangential part for smooth grains (mu = 0).
 //

@@ -1,5 +1,6 @@
-// Earliest grain-plate contact: steps along a certified lower bound of the gap, so no root is skipped.
-//
+// Earliest grain-plate contact: steps along a certified lower bound of the gap, so no root is
+// skipped (docs/physics.md §3).
+
 // The gap h(t) = z(t) - radius - A sin(omega t) has h''(t) = -g + A omega^2 sin(omega t). On a
 // window [t, t + W] let m be the exact minimum of h'' (cheap: the minimum of a sine over an
 // interval). Taylor's theorem with the integral remainder gives, for 0 <= s <= W,

@@ -1,7 +1,7 @@
 // Accumulates the paper's measurements (docs/physics.md §7) from snapshots of the grains taken
 // at fixed phases of the cycle, in horizontal slabs, with one-standard-error bars from block
 // (batch) averages over cycles. Mergeable across independent replicas.
-//
+
 // What is measured (per phase p and slab k; slab k covers [z_min + k h, z_min + (k+1) h) and a
 // grain counts in the slab holding its centre; grains outside the slabs are ignored):
 //   nu    = (grains in the slab per snapshot, averaged over the snapshots at phase p) pi/6 / (area h)
@@ -32,9 +32,7 @@
 // is pooled over the phases and the slabs within kRhoSlabs, and where it is significant
 // (raw rho > 3 / sqrt(pairs pooled)) the error is se sqrt((1 + rho) / (1 - rho)) (the AR(1)
 // factor, rho freed of its first-order small-sample bias (1 + 3 rho)/n and at most kRhoMax);
-// otherwise se. rho is reported in err_rho. On AR(1) series over 10 batches this gives 1.2 times
-// the true variance, a little conservative (plain batch means: 0.46); on the default scene see
-// docs/output.md.
+// otherwise se. rho is reported in err_rho. Calibration: docs/validation.md §3.
 // Fewer than 2 leave-one-out estimates, or (T, Tx, Tz, gamma3, gamma4) fewer than kMinGrainBatches
 // batches (all of them when there are fewer) holding grains of that slab and phase: err = NaN (with all grains in one batch every
 // leave-one-out estimate but one would be the same, and the jackknife would claim no error). A field with no (or too few) samples is NaN:
@@ -66,13 +64,12 @@
 //     off by about sqrt(n_f/6) (n_f the count of the straddling fine bin: where its samples sit
 //     inside it is unknown) plus a bias N |f'| delta^2/8 (delta the fine width) plus <= 1/2 from
 //     rounding; with r fine bins per c bin this is a fraction of order 1/sqrt(r) of the c bin's own
-//     Poisson noise sqrt(count), and it does not bias the shape. Measured on a Gaussian with 1e5
-//     samples per component and 1024 fine bins: sum over c bins of |count - exact| = 0.12% to
-//     0.17% of the samples. Where Tx is undefined or zero the counts are zero.
+//     Poisson noise sqrt(count), and it does not bias the shape (measured: docs/validation.md
+//     §3.1). Where Tx is undefined or zero the counts are zero.
 // Memory: at most nphases*nz*2*vdf_fine_bins 64-bit counters (25 MB for 5 x 300 x 1024; only
 // slabs that received grains allocate theirs) plus 11 doubles per (block, phase, slab) (132 kB
 // per block for 5 x 300); independent of the number of samples. raw() stores only the used part
-// of each histogram window (about 10 MB for a full 133k-grain bed).
+// of each histogram window.
 //
 // Velocities: a grain with a non-finite position or velocity, or |v_i| >= kMaxSpeed, is skipped
 // and counted in skipped(); such a grain means a broken state upstream.

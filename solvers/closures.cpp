@@ -1,39 +1,10 @@
-// Constitutive relations (see closures.hpp). d = 3 throughout; phi = nu is the solid volume
-// fraction, chi = g0 its contact value, e the normal restitution.
-//
-// Sources:
-//  - Carnahan & Starling, J. Chem. Phys. 51, 635 (1969), doi:10.1063/1.1672048:
-//      g0 = (1 - nu/2) / (1 - nu)^3.
-//  - Lun & Savage, Acta Mech. 63, 15 (1986), doi:10.1007/BF01182538:
-//      g0 = (1 - nu/nu_max)^(-5 nu_max / 2)  (same first virial term 5 nu / 2 as CS, diverges at
-//      nu_max).
-//  - van Noije & Ernst, Granular Matter 1, 57 (1998), doi:10.1007/s100350050009: a2 of the HCS;
-//    c* = 2 a2 in Garzo & Dufty's normalisation.
-//  - Garzo & Dufty, Phys. Rev. E 59, 5895 (1999), doi:10.1103/PhysRevE.59.5895: Enskog
-//    Navier-Stokes coefficients, first Sonine approximation (d = 3; nu_mu* = nu_kappa*):
-//      p* = 1 + 2(1+e) phi chi
-//      zeta* = (5/12) chi (1-e^2)(1 + 3c/32)
-//      nu_kappa* = (chi/3)(1+e)[1 + (33/16)(1-e) + (19-3e) c / 1024]
-//      kappa_k* = (2/3)[1 + (1+p*) c / 2 + (3/5) phi chi (1+e)^2 (2e - 1 + ((1+e)/2 - 5/(3(1+e))) c)]
-//                 / (nu_kappa* - 2 zeta*)
-//      kappa* = kappa_k* [1 + (6/5) phi chi (1+e)] + (256/(25 pi)) phi^2 chi (1+e)(1 + 7c/32)
-//      mu_k* = 2 [zeta* kappa_k* (1 + phi d_phi ln chi) + (p*/3)(1 + phi d_phi ln p*) c
-//                 - (4/5) phi chi (1 + (phi/2) d_phi ln chi)(1+e)(e(1-e) + (4/3 + e(1-e)) c/4)]
-//              / (2 nu_kappa* - 3 zeta*)
-//      mu* = mu_k* [1 + (6/5) phi chi (1+e)]
-//      kappa = kappa* kappa0, mu_D = mu* T kappa0 / n, kappa0 = (75/64) sqrt(T/pi),
-//      zeta = zeta* nu0, nu0 = (16/5) sqrt(pi) n sqrt(T), Gamma = (3/2) n T zeta.
-//    The dilute limit (chi = 1, phi -> 0) is Brey, Dufty, Kim & Santos, Phys. Rev. E 58, 4638
-//    (1998), doi:10.1103/PhysRevE.58.4638. The same expressions are implemented in MFIX
-//    (gt_pde_gd); MFIX writes phi d_phi chi where Garzo & Dufty have phi d_phi ln chi in the
-//    first and third terms of mu_k*: we follow the paper (the two agree in the dilute limit).
-//  - Lun, Savage, Jeffrey & Chepurniy, J. Fluid Mech. 140, 223 (1984),
-//    doi:10.1017/S0022112084000586, with eta = (1+e)/2 (reducing to Jenkins & Richman, Phys.
-//    Fluids 28, 3485 (1985), doi:10.1063/1.865302, as e -> 1):
-//      p = n T [1 + 4 eta phi chi]
-//      kappa = kappa0 8/(eta(41 - 33 eta)) (1/chi) {[1 + (12/5) eta phi chi][1 + (12/5) eta^2 (4 eta - 3) phi chi]
-//              + (64/(25 pi))(41 - 33 eta)(eta phi chi)^2}
-//      Gamma = 2 sqrt(pi) (1 - e^2) chi n^2 T^(3/2),  mu_D = 0.
+// Constitutive relations (see closures.hpp). The formulas, with their sources and DOIs, are in
+// docs/hydro.md §2; d = 3 throughout, phi = nu the solid volume fraction, chi = g0 its contact
+// value, e the normal restitution, c* = 2 a2 of van Noije & Ernst in Garzo & Dufty's normalisation.
+
+// MFIX (gt_pde_gd) implements the same Garzo-Dufty expressions but writes phi d_phi chi where the
+// paper has phi d_phi ln chi in the first and third terms of mu_k*: we follow the paper (the two
+// agree in the dilute limit).
 #include "solvers/closures.hpp"
 
 #include "core/hard_spheres.hpp"

@@ -2,8 +2,8 @@
 // equation of state, thermal conductivity kappa, density-gradient heat-flux coefficient mu_D and
 // the collisional cooling rate Gamma. Pure functions of (nu, T) and a parameter struct, so that
 // the steady solver and a later time-dependent one share them. Formulas, with sources, are in
-// closures.cpp and docs/hydro.md.
-//
+// docs/hydro.md §2.
+
 // Units: sigma = m = g = 1. T is the granular temperature per unit mass, T = <|v - u|^2>/3 (the
 // paper's T); n = 6 nu / pi is the number density; the heat flux is q = -kappa dT/dz - mu_D dn/dz
 // and Gamma is the kinetic energy dissipated per unit volume and time.

@@ -1,5 +1,5 @@
-// Effective restitution of frictional grains (see effective_restitution.hpp).
-//
+// Effective restitution of frictional grains (see effective_restitution.hpp; docs/hydro.md §3).
+
 // Collision-weighted Maxwellian averages. For a pair at translational temperature T (per unit
 // mass) and rotational temperature T_r = I <w_x^2> (I = K/4), the approach speed g_n has the
 // weight g_n exp(-g_n^2/(4T)), and the contact slip v_s = v_t + (1/2) n x (w1 + w2) is an

@@ -1,5 +1,6 @@
-// Friction in the smooth-sphere closures through an effective normal restitution e_eff.
-//
+// Friction in the smooth-sphere closures through an effective normal restitution e_eff
+// (docs/hydro.md §3).
+
 // walton_effective_restitution: the Walton rule (core/collision.hpp, with its velocity-dependent
 // e and Coulomb/sticking beta) averaged over Maxwellian collisions at translational temperature
 // T, with the rotational temperature in collisional balance (the collisions neither feed nor
@@ -14,7 +15,7 @@
 // 1/sqrt(T) = 1/sqrt(T(t1)) + (t - t1)/t0 in units of tau0, and e_eff solves
 //   (1 - e^2)(1 + 3 a2(e)/16) = 6 / t0.
 // The rough gas's homogeneous cooling state has its own T_rot/T_tr, not the balance value of the
-// first law: the two calibrations differ, and docs/hydro.md says when to use which.
+// first law: the two calibrations differ, and docs/hydro.md §3 says when to use which.
 #pragma once
 #include <string>
 

@@ -3,7 +3,7 @@
 // DMDA's AIJ matrix, and either LU ("direct") or GMRES preconditioned with ILU(0) ("krylov";
 // for the tridiagonal model ILU(0) is the exact factorisation, so GMRES converges in one step).
 // Convergence uses the same test as the KINSOL adapter: max_i |F_i| <= tolerance.
-//
+
 // PETSc is initialised once per process on first use (serial: PETSC_COMM_SELF objects) and
 // finalised at exit. Debian's PETSc is built on OpenMPI, which refuses to run as root unless
 // told otherwise; CI runs as root, so the two OMPI_ALLOW_RUN_AS_ROOT variables are set (without

@@ -1,4 +1,7 @@
-// The steady, laterally uniform granular column without mean flow, written once:
+// The steady, laterally uniform granular column without mean flow, written once: grid, residual
+// and Jacobian that every backend solves (docs/hydro.md §1, §4).
+
+// The model:
 //   dp/dz = -n m g,   dq/dz = -Gamma,   q = -kappa dT/dz - mu_D dn/dz,
 // in the mass coordinate xi (p = m g xi exactly, so the momentum balance is solved by
 // construction and n follows from the equation of state at each node). With d/dz = -n d/dxi:

@@ -1,5 +1,5 @@
-// Solution strategy for the steady column (see steady_solve.hpp).
-//
+// Solution strategy for the steady column (see steady_solve.hpp; docs/hydro.md §4).
+
 // Continuation in the restitution starts from e = 1, where both closures have Gamma = 0 and
 // mu_D = 0, so that T = T0 is the exact solution; e is then lowered with an adaptive step
 // (grown by 1.5 after a success, halved after a failure). Continuation in the mass starts from a

@@ -1,3 +1,5 @@
+# Unit tests of shaker::core, one executable per part (collision rule, plate search, sampler, scene
+# and units, HDF5 files, lateral map).
 shaker_unit_test(test_collision SOURCES test_collision.cpp LIBS shaker::core)
 shaker_unit_test(test_plate SOURCES test_plate.cpp LIBS shaker::core)
 shaker_unit_test(test_profile_sampler SOURCES test_profile_sampler.cpp LIBS shaker::core GSL::gsl)
