@@ -90,7 +90,7 @@ class EngineProbe {
 // The object make_engine builds, one compiled variant with all three faces. Each user takes the
 // face it needs: md::Simulation runs the Engine and lends the hybrid incremental(); tests and
 // benchmarks reach the hooks through probe().
-class FullEngine : public Engine, public IncrementalEngine, public EngineProbe {
+class FullEngine : public Engine, public IncrementalEngine, protected EngineProbe {
  public:
   IncrementalEngine& incremental() { return *this; }
   EngineProbe& probe() { return *this; }

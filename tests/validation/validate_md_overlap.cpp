@@ -16,7 +16,8 @@ TEST(MdOverlapLong, TenMillionEventsDenseRoughLayer) {
   MDParams p = test::bed_params(width, 60.0, 3.0, test::reference_omega(), 0.9, 0.5);
   p.collision.beta0 = 0.35;
   MDState s = test::lattice_state(n, width, width, 3.55, 59.0, 1.02, 1.0, 1.0, 11);
-  auto eng = make_engine(p, s);
+  auto eng_owner = make_engine(p, s);
+  EngineProbe* eng = &eng_owner->probe();
   const double e_start = eng->total_energy_now();
   double worst_pair = -1.0, worst_plate = -1.0;
   const std::uint64_t events = 10'000'000;
