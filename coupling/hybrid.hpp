@@ -23,7 +23,7 @@ struct HybridParams {
   double exchange_interval = 0.1;  // internal time units
   // Lateral side of the band's cross-collision cells (sigma; an integer number per box side, as
   // the DSMC's columns); 0 = whole layers. Local cells let the cross collisions follow lateral
-  // structure (the frictional layer's convection, docs/hybrid.md).
+  // structure (the frictional layer's convection, docs/hybrid_results.md §2).
   double cross_cell_width = 10.0;
 };
 
@@ -89,7 +89,7 @@ double cross_collide(const HybridParams& p, double dt, double z_lo, double z_hi,
 //
 // Each solver collides only its own grains, so at every exchange time the band adds the MD-DSMC
 // collisions of the interval just ended (cross_collide), before the handovers. What remains
-// approximate is measured against pure MD in docs/hybrid.md.
+// approximate is measured against pure MD in docs/hybrid_results.md.
 class Simulation {
  public:
   using Params = HybridParams;

@@ -65,7 +65,7 @@ struct DsmcState {
 // Steps lie on the grid k * time_step; a step that a stop t falls inside is split there into two
 // steps, each with its own midpoint collision phase. Sampling happens at the stops the driver
 // chooses, never inside a step. The symmetric order makes the time-step error second order
-// (docs/dsmc.md, convergence).
+// (docs/dsmc_results.md §2).
 class Simulation {
  public:
   using Params = DsmcParams;
