@@ -3,6 +3,7 @@ add_library(shaker_coupling
   driver.cpp
   md_setup.cpp
   dsmc_setup.cpp
+  hybrid_setup.cpp
   checkpoint.cpp
   hybrid.cpp
 )

@@ -24,6 +24,7 @@
 #include "coupling/checkpoint.hpp"
 #include "coupling/dsmc_setup.hpp"
 #include "coupling/hybrid.hpp"
+#include "coupling/hybrid_setup.hpp"
 #include "coupling/md_setup.hpp"
 #include "solvers/hydro_run.hpp"
 
@@ -115,8 +116,8 @@ struct DsmcSolver {
   using Simulation = kinetic::Simulation;
   using Params = kinetic::DsmcParams;
   using State = kinetic::DsmcState;
-  static Params params(const Scene& s) { return dsmc_params(s, dsmc_knobs(s)); }
-  static double cube_omega0(const Scene& s) { return dsmc_cube_collision_frequency(s, dsmc_knobs(s)); }
+  static Params params(const Scene& s) { return dsmc_params(s); }
+  static double cube_omega0(const Scene& s) { return dsmc_cube_collision_frequency(s); }
   static State initial_state(const Scene& s, const Params& p) { return dsmc_initial_state(s, p); }
   static const char* tag() { return "dsmc"; }
   static State& state_of(Checkpoint& cp) { return cp.dsmc_state; }
@@ -141,26 +142,14 @@ struct DsmcSolver {
   }
 };
 
-// MD near the plate, DSMC above (coupling/hybrid.hpp): both solvers' parameters from the scene,
-// the band in sigma and the exchange interval in plate periods.
+// MD near the plate, DSMC above (coupling/hybrid.hpp); its setup in coupling/hybrid_setup.hpp.
 struct HybridSolver {
   using Simulation = hybrid::Simulation;
   using Params = hybrid::HybridParams;
   using State = hybrid::HybridState;
-  static Params params(const Scene& s) {
-    Params p;
-    p.md = md_params(s);
-    p.dsmc = dsmc_params(s, dsmc_knobs(s));
-    p.band_bottom = s.hybrid.band_bottom;
-    p.band_top = s.hybrid.band_top;
-    p.cross_cell_width = s.hybrid.cross_cell_width;
-    p.exchange_interval = s.hybrid.exchange_interval * 2.0 * std::numbers::pi / p.md.plate.omega;
-    return p;
-  }
+  static Params params(const Scene& s) { return hybrid_params(s); }
   static double cube_omega0(const Scene& s) { return cube_collision_frequency(s); }  // (no cube hybrid)
-  static State initial_state(const Scene& s, const Params& p) {
-    return hybrid::split_initial(p, md_initial_state(s, p.md));
-  }
+  static State initial_state(const Scene& s, const Params& p) { return hybrid_initial_state(s, p); }
   static const char* tag() { return "hybrid"; }
   static State& state_of(Checkpoint& cp) { return cp.hybrid_state; }
   static void write_counters(H5Writer& w, const hybrid::Counters& c) {

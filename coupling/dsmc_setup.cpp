@@ -1,4 +1,4 @@
-// Builds DSMC parameters and an initial state from a scene and the [dsmc] knobs.
+// Builds DSMC parameters and an initial state from a scene and its [dsmc] section.
 #include "coupling/dsmc_setup.hpp"
 
 #include <gsl/gsl_randist.h>
@@ -7,71 +7,48 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
-#include <sstream>
 
 #include "core/units.hpp"
+#include "coupling/hybrid_setup.hpp"
 #include "coupling/md_setup.hpp"
 #include "kinetic/knob_check.hpp"
 
 namespace shaker {
 
-double dsmc_cube_collision_frequency(const Scene& s, const DsmcKnobs& k) {
+namespace {
+
+kinetic::CollisionModel collision_model(const DsmcSection& d) {
+  return d.collision == DsmcSection::Collision::enskog ? kinetic::CollisionModel::enskog
+                                                       : kinetic::CollisionModel::boltzmann;
+}
+
+}  // namespace
+
+double dsmc_cube_collision_frequency(const Scene& s) {
   const double w = s.box.width;
   const double n = static_cast<double>(s.grains.count) / (w * w * w);
-  const double g0 = k.collision == kinetic::CollisionModel::enskog
+  const double g0 = collision_model(s.dsmc) == kinetic::CollisionModel::enskog
                         ? carnahan_starling_g0(n * std::numbers::pi / 6.0)
                         : 1.0;
   return 4.0 * std::sqrt(std::numbers::pi) * g0 * n;
 }
 
-DsmcKnobs dsmc_knobs(const Scene& s) {
-  DsmcKnobs k;
-  const DsmcSection& d = s.dsmc;
-  k.collision = d.collision == DsmcSection::Collision::enskog ? kinetic::CollisionModel::enskog
-                                                              : kinetic::CollisionModel::boltzmann;
-  k.enskog_density = d.enskog_density == DsmcSection::EnskogDensity::cell ? kinetic::EnskogDensity::cell
-                                                                          : kinetic::EnskogDensity::layer;
-  k.time_step = d.time_step;
-  k.cell_height = d.cell_height;
-  k.cell_width = d.cell_width;
-  k.subcell_simulators = d.subcell_simulators;
-  k.weight = d.weight;
-  return k;
-}
-
 std::vector<std::string> knob_warnings(const Scene& s) {
-  if (s.scene.mode == Mode::hybrid && s.scene.geometry == GeometryKind::vibrated_bed) {
-    // Between two exchanges a grain past the band's edge meets only its own solver's grains; the
-    // band must be thicker than the distance one covers per interval. Bound: the speed of a fall
-    // from the lid to the band's top, sqrt(2 g (height - band_top)) (internal units).
-    const Units u(s.grains.diameter, s.scene.gravity);
-    const double period = 2.0 * std::numbers::pi / u.omega_from_hz(s.plate.frequency);
-    const double speed = std::sqrt(2.0 * std::max(0.0, s.box.height - s.hybrid.band_top));
-    const double reach = speed * s.hybrid.exchange_interval * period;
-    const double thickness = s.hybrid.band_top - s.hybrid.band_bottom;
-    if (reach > thickness) {
-      std::ostringstream m;
-      m.precision(3);
-      m << "hybrid.exchange_interval: a grain falling from the lid covers " << reach
-        << " sigma per exchange interval, more than the band's " << thickness
-        << " sigma; grains past the band's edges meet the wrong population for longer than a band "
-           "crossing (a shorter exchange_interval or a thicker band avoids it, docs/hybrid.md)";
-      return {m.str()};
-    }
-    return {};
-  }
+  if (s.scene.mode == Mode::hybrid && s.scene.geometry == GeometryKind::vibrated_bed) return hybrid_warnings(s);
   if (s.scene.mode != Mode::dsmc) return {};
-  return kinetic::check_knobs(dsmc_params(s, dsmc_knobs(s)), static_cast<double>(s.grains.count)).warnings;
+  return kinetic::check_knobs(dsmc_params(s), static_cast<double>(s.grains.count)).warnings;
 }
 
-kinetic::DsmcParams dsmc_params(const Scene& s, const DsmcKnobs& k) {
+kinetic::DsmcParams dsmc_params(const Scene& s) {
+  const DsmcSection& k = s.dsmc;
   kinetic::DsmcParams p;
   p.collision = s.collision();
   p.width_x = p.width_y = s.box.width;
   p.seed = s.scene.seed;
   p.rest_speed = s.md.rest_speed;
-  p.model = k.collision;
-  p.enskog_density = k.enskog_density;
+  p.model = collision_model(k);
+  p.enskog_density = k.enskog_density == DsmcSection::EnskogDensity::cell ? kinetic::EnskogDensity::cell
+                                                                          : kinetic::EnskogDensity::layer;
   p.weight = k.weight;
   p.subcell_simulators = k.subcell_simulators;
   p.cell_width = k.cell_width;
@@ -89,11 +66,11 @@ kinetic::DsmcParams dsmc_params(const Scene& s, const DsmcKnobs& k) {
     p.geometry = kinetic::Geometry::periodic_cube;
     p.height = s.box.width;
     p.gravity = 0.0;
-    const double omega0 = dsmc_cube_collision_frequency(s, k);
+    const double omega0 = dsmc_cube_collision_frequency(s);
     p.time_step = (k.time_step > 0.0 ? k.time_step : kDefaultCubeStepTau0) / omega0;
     const double w = s.box.width;
     const double n = static_cast<double>(s.grains.count) / (w * w * w);
-    const double g0 = k.collision == kinetic::CollisionModel::enskog
+    const double g0 = p.model == kinetic::CollisionModel::enskog
                           ? carnahan_starling_g0(n * std::numbers::pi / 6.0)
                           : 1.0;
     const double lambda0 = 1.0 / (std::sqrt(2.0) * std::numbers::pi * n * g0);

@@ -44,7 +44,7 @@ struct HybridCase {
   double period = 0.0;
   HybridCase() {
     p.md = md_params(scene);
-    p.dsmc = dsmc_params(scene, dsmc_knobs(scene));
+    p.dsmc = dsmc_params(scene);
     p.band_bottom = scene.hybrid.band_bottom;
     p.band_top = scene.hybrid.band_top;
     p.cross_cell_width = scene.hybrid.cross_cell_width;

@@ -124,8 +124,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<Override> over;
-  DsmcKnobs knobs;
-  knobs.collision = kinetic::CollisionModel::enskog;
+  DsmcSection knobs;
+  knobs.collision = DsmcSection::Collision::enskog;
   std::string prefix;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
       const std::string kv = argv[++i];
       const auto eq = kv.find('=');
       const std::string k = kv.substr(0, eq), v = kv.substr(eq + 1);
-      if (k == "collision") knobs.collision = v == "boltzmann" ? kinetic::CollisionModel::boltzmann : kinetic::CollisionModel::enskog;
+      if (k == "collision") knobs.collision = v == "boltzmann" ? DsmcSection::Collision::boltzmann : DsmcSection::Collision::enskog;
       else if (k == "time_step") knobs.time_step = std::atof(v.c_str());
       else if (k == "cell_height") knobs.cell_height = std::atof(v.c_str());
       else if (k == "cell_width") knobs.cell_width = std::atof(v.c_str());
@@ -158,7 +158,9 @@ int main(int argc, char** argv) {
     md_out = run(s, sim, period, 1.0);
   }
   {
-    const kinetic::DsmcParams dp = dsmc_params(s, knobs);
+    Scene sd = s;
+    sd.dsmc = knobs;  // the --dsmc knobs (Enskog unless told) replace the scene's [dsmc]
+    const kinetic::DsmcParams dp = dsmc_params(sd);
     kinetic::Simulation sim(dp, dsmc_initial_state(s, dp));
     ds_out = run(s, sim, period, dp.weight);
     dc = sim.counters();
@@ -166,7 +168,7 @@ int main(int argc, char** argv) {
     std::printf("DSMC %s: dt = %.4g periods, cells %g (width, 0 = layer) x %g sigma; phases: flight %.2f s, "
                 "sort %.2f s, collide %.2f s; coarse dt %.3f, coarse height %.3f of simulator-steps; "
                 "majorant misses %llu, g0 capped %llu\n",
-                knobs.collision == kinetic::CollisionModel::enskog ? "enskog" : "boltzmann",
+                knobs.collision == DsmcSection::Collision::enskog ? "enskog" : "boltzmann",
                 dp.time_step / period, dp.cell_width, dp.cell_height, pt.flight, pt.sort, pt.collide,
                 static_cast<double>(dc.coarse_dt_moves) / static_cast<double>(dc.moves),
                 static_cast<double>(dc.coarse_height_moves) / static_cast<double>(dc.moves),

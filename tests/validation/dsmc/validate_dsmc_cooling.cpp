@@ -203,11 +203,11 @@ TEST(DsmcCooling, MdAndDsmcAgreeOnADiluteCube) {
         md_R.push_back(o.ratio);
       }
       {
-        DsmcKnobs k;
-        k.collision = CollisionModel::enskog;
-        const DsmcParams p = dsmc_params(s, k);
-        Simulation sim(p, dsmc_initial_state(s, p));
-        const Observed o = observe(sim, dsmc_cube_collision_frequency(s, k), p.collision.K);
+        Scene se = s;
+        se.dsmc.collision = DsmcSection::Collision::enskog;
+        const DsmcParams p = dsmc_params(se);
+        Simulation sim(p, dsmc_initial_state(se, p));
+        const Observed o = observe(sim, dsmc_cube_collision_frequency(se), p.collision.K);
         ds_T.push_back(o.T30);
         ds_a2.push_back(o.a2);
         ds_R.push_back(o.ratio);
