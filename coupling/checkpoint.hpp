@@ -16,6 +16,15 @@ namespace shaker {
 
 constexpr std::int64_t kCheckpointFormat = 1;
 
+// Names of the record's series that are not plain time series: the (z, v) histograms and the
+// lateral maps (in LateralSums order), written shaped into the output, and the hybrid's
+// per-solver samplers, which travel only in checkpoints.
+inline constexpr const char* kVzCountsSeries = "phase_space/vz_counts";
+inline constexpr const char* kVxCountsSeries = "phase_space/vx_counts";
+inline constexpr const char* kLateralSeries[] = {"lateral/counts", "lateral/vz_sum", "lateral/vx_sum",
+                                                 "lateral/vy_sum", "lateral/vh2_sum"};
+inline constexpr const char* kOwnerSamplerSeries[2] = {"band_sampler/md", "band_sampler/dsmc"};
+
 // Everything the driver accumulates besides the solver state and the sampler.
 struct RunRecord {
   std::int64_t next_stop = 0;       // index into the driver's schedule

@@ -5,6 +5,7 @@
 
 #include "core/profile_sampler.hpp"
 #include "core/scene.hpp"
+#include "coupling/checkpoint_rules.hpp"  // checkpoint_path_for
 
 namespace shaker {
 
@@ -22,8 +23,5 @@ int resume_run(const std::string& checkpoint_path, const RunOptions& options);
 // The slabs and phases a vibrated-bed run samples: from just below the plate's lowest point to
 // the lid, in slabs of sampling.bin_height.
 ProfileGrid profile_grid(const Scene& scene);
-
-// "<output>.checkpoint.h5"
-std::string checkpoint_path_for(const std::string& output);
 
 }  // namespace shaker

@@ -1,0 +1,111 @@
+// The result file's writer (coupling/output_writer.hpp).
+#include "coupling/output_writer.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/version.hpp"
+
+namespace shaker {
+
+std::vector<double> collisions_per_grain_per_cycle(const std::vector<double>& nu, std::size_t np,
+                                                   const std::vector<std::uint64_t>& counts, double area,
+                                                   double bin_height, double cycles) {
+  const std::size_t nz = counts.size();
+  std::vector<double> ncoll(nz, NAN);
+  const double per_grain_volume = std::numbers::pi / 6.0;
+  for (std::size_t k = 0; k < nz; ++k) {
+    double nu_mean = 0;
+    for (std::size_t ph = 0; ph < np; ++ph) nu_mean += nu[ph * nz + k] / static_cast<double>(np);
+    const double grains = nu_mean * area * bin_height / per_grain_volume;
+    if (grains > 0) ncoll[k] = 2.0 * static_cast<double>(counts[k]) / (grains * cycles);
+  }
+  return ncoll;
+}
+
+void write_result(const std::string& output, bool overwrite, const ResultInputs& in,
+                  const std::function<void(H5Writer&)>& counters) {
+  const Scene& s = in.scene;
+  const bool bed = s.scene.geometry == GeometryKind::vibrated_bed;
+  const RunRecord& rec = in.record;
+  H5Writer w(output, overwrite);
+  w.attribute("/scene", "toml", in.scene_toml);
+  w.attribute("/run", "mode", std::string(to_string(s.scene.mode)));
+  w.attribute("/run", "geometry", std::string(to_string(s.scene.geometry)));
+  w.attribute("/run", "version", version());
+  w.attribute("/run", "seed", static_cast<std::int64_t>(s.scene.seed));
+  w.attribute("/run", "wall_seconds", rec.wall_seconds);
+  counters(w);
+  w.attribute("/run", "events_per_second",
+              rec.wall_seconds > 0 ? static_cast<double>(in.events) / rec.wall_seconds : 0.0);
+  w.attribute("/run", "grains", static_cast<std::int64_t>(s.grains.count));
+  w.attribute("/run", "time_unit_seconds", bed ? std::sqrt(s.grains.diameter / s.scene.gravity) : 0.0);
+  for (const auto& [name, v] : rec.series)
+    if (name.rfind("phase_space/", 0) != 0 && name.rfind("lateral/", 0) != 0)
+      w.write("/" + name, v);  // those are written shaped below
+  if (bed) {
+    ProfileSampler& sampler = in.sampler;
+    Profiles p = sampler.finish();
+    const auto np = static_cast<std::size_t>(sampler.grid().nphases), nz = static_cast<std::size_t>(sampler.grid().nz);
+    w.write("/profiles/z", p.z);
+    w.write("/profiles/phase", s.sampling.phases);
+    const std::vector<std::size_t> d2{np, nz};
+    w.write("/profiles/nu", p.nu, d2);
+    w.write("/profiles/T", p.T, d2);
+    w.write("/profiles/Tx", p.Tx, d2);
+    w.write("/profiles/Tz", p.Tz, d2);
+    w.write("/profiles/gamma3", p.gamma3, d2);
+    w.write("/profiles/gamma4", p.gamma4, d2);
+    w.write("/profiles/nu_err", p.nu_err, d2);
+    w.write("/profiles/T_err", p.T_err, d2);
+    w.write("/profiles/Tx_err", p.Tx_err, d2);
+    w.write("/profiles/Tz_err", p.Tz_err, d2);
+    w.write("/profiles/gamma3_err", p.gamma3_err, d2);
+    w.write("/profiles/gamma4_err", p.gamma4_err, d2);
+    w.write("/profiles/nu_dev_err", p.nu_dev_err, d2);
+    w.write("/profiles/T_dev_err", p.T_dev_err, d2);
+    w.write("/profiles/Tx_dev_err", p.Tx_dev_err, d2);
+    w.write("/profiles/Tz_dev_err", p.Tz_dev_err, d2);
+    w.write("/profiles/gamma3_dev_err", p.gamma3_dev_err, d2);
+    w.write("/profiles/gamma4_dev_err", p.gamma4_dev_err, d2);
+    w.write("/profiles/err_rho", p.err_rho, {6, nz});
+    w.attribute("/profiles", "err_rho_fields", "nu T Tx Tz gamma3 gamma4");
+    w.attribute("/profiles", "err_batch_cycles", static_cast<std::int64_t>(p.err_batch_blocks * s.run.block_cycles));
+    w.attribute("/profiles", "err_batches", static_cast<std::int64_t>(p.err_batches));
+    w.write("/profiles/jackknife", p.jackknife, {6, static_cast<std::size_t>(p.err_batches), np, nz});
+    const std::vector<std::size_t> d3{np, nz, static_cast<std::size_t>(in.phase_space.nv)};
+    w.write("/phase_space/v_edges", in.phase_space.v_edges());
+    w.write("/phase_space/vz_counts", rec.series.at(kVzCountsSeries), d3);
+    w.write("/phase_space/vx_counts", rec.series.at(kVxCountsSeries), d3);
+    const auto nb = static_cast<std::size_t>(in.lateral.nbands()), ncol = static_cast<std::size_t>(in.lateral.nc);
+    const std::vector<std::size_t> d4{np, nb, ncol, ncol};
+    w.write("/lateral/band_edges", in.lateral.band_edges);
+    w.write("/lateral/column_width", std::vector<double>{in.lateral.column_width()});
+    for (const char* k : kLateralSeries) w.write(std::string("/") + k, rec.series.at(k), d4);
+    w.write("/vdf/c_edges", p.c_edges);
+    w.write("/vdf/counts", p.vdf_counts, {np, nz, static_cast<std::size_t>(sampler.grid().nc)});
+    w.write("/profiles/ncoll", collisions_per_grain_per_cycle(p.nu, np, rec.ncoll_counts, sampler.grid().area,
+                                                              sampler.grid().bin_height,
+                                                              static_cast<double>(s.run.sample_cycles)));
+    if (in.owners) {
+      // The band's fields from each solver: the profiles of the grains each one held at the
+      // sampled instants.
+      w.write("/band/edges", std::vector<double>{s.hybrid.band_bottom, s.hybrid.band_top});
+      const char* owner[2] = {"md", "dsmc"};
+      for (std::size_t k = 0; k < 2; ++k) {
+        const Profiles q = (*in.owners)[k].finish();
+        const std::string o = owner[k];
+        w.write("/band/nu_" + o, q.nu, d2);
+        w.write("/band/T_" + o, q.T, d2);
+        w.write("/band/Tx_" + o, q.Tx, d2);
+        w.write("/band/Tz_" + o, q.Tz, d2);
+        w.write("/band/nu_" + o + "_err", q.nu_err, d2);
+        w.write("/band/T_" + o + "_err", q.T_err, d2);
+      }
+    }
+    w.write("/profiles/ncoll_counts", rec.ncoll_counts);
+  }
+  w.commit();
+}
+
+}  // namespace shaker
