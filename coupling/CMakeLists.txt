@@ -5,6 +5,7 @@ add_library(shaker_coupling
   schedule.cpp
   checkpoint.cpp
   checkpoint_rules.cpp
+  output_schema.cpp
   output_writer.cpp
   md_setup.cpp
   dsmc_setup.cpp

@@ -3,10 +3,97 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "core/version.hpp"
 
 namespace shaker {
+
+namespace {
+
+std::size_t rank_of(const char* shape) {
+  std::size_t n = 1;
+  for (const char* p = shape; *p; ++p) n += *p == ',';
+  return n;
+}
+
+std::string key(const std::string& path, const char* attribute) {
+  return attribute ? path + "@" + attribute : path;
+}
+
+}  // namespace
+
+SchemaWriter::SchemaWriter(const std::string& path, bool overwrite, Mode mode, GeometryKind geometry)
+    : w_(path, overwrite), solver_(solver_bit(mode)),
+      geometry_(geometry == GeometryKind::vibrated_bed ? kBedBit : kCubeBit) {}
+
+void SchemaWriter::check(const std::string& path, const char* attribute, std::size_t rank) {
+  const OutputRow* r = find_output_row(path, attribute);
+  const std::string k = key(path, attribute);
+  if (r == nullptr) throw std::logic_error("output " + k + " is not in the output table (coupling/output_schema.cpp)");
+  if (!(r->solvers & solver_) || !(r->geometries & geometry_))
+    throw std::logic_error("output " + k + " is not in the output table for this mode and geometry");
+  if (attribute == nullptr && rank != rank_of(r->shape))
+    throw std::logic_error("output " + k + " has another rank than the table's [" + r->shape + "]");
+  written_.insert(k);
+}
+
+void SchemaWriter::write(const std::string& path, const std::vector<double>& data, const std::vector<std::size_t>& dims) {
+  check(path, nullptr, dims.size());
+  w_.write(path, data, dims);
+}
+
+void SchemaWriter::write(const std::string& path, const std::vector<std::uint64_t>& data,
+                         const std::vector<std::size_t>& dims) {
+  check(path, nullptr, dims.size());
+  w_.write(path, data, dims);
+}
+
+void SchemaWriter::attribute(const std::string& group, const std::string& name, const std::string& value) {
+  check(group, name.c_str(), 0);
+  w_.attribute(group, name, value);
+}
+
+void SchemaWriter::attribute(const std::string& group, const std::string& name, double value) {
+  check(group, name.c_str(), 0);
+  w_.attribute(group, name, value);
+}
+
+void SchemaWriter::attribute(const std::string& group, const std::string& name, std::int64_t value) {
+  check(group, name.c_str(), 0);
+  w_.attribute(group, name, value);
+}
+
+std::vector<std::string> SchemaWriter::unwritten() const {
+  std::vector<std::string> out;
+  for (const OutputRow& r : output_schema()) {
+    if (!(r.solvers & solver_) || !(r.geometries & geometry_)) continue;
+    const std::string k = key(r.path, r.attribute);
+    if (!written_.contains(k)) out.push_back(k);
+  }
+  return out;
+}
+
+void SchemaWriter::commit() {
+  const auto missing = unwritten();
+  if (!missing.empty()) throw std::logic_error("output table row never written: " + missing.front());
+  w_.commit();
+}
+
+void write_counters(SchemaWriter& w, const md::Counters& c) {
+  for (const CounterRow& r : run_counters())
+    if (r.md) w.attribute("/run", r.name, static_cast<std::int64_t>(r.md(c)));
+}
+
+void write_counters(SchemaWriter& w, const kinetic::Counters& c) {
+  for (const CounterRow& r : run_counters())
+    if (r.dsmc) w.attribute("/run", r.name, static_cast<std::int64_t>(r.dsmc(c)));
+}
+
+void write_counters(SchemaWriter& w, const hybrid::Counters& c) {
+  for (const CounterRow& r : run_counters())
+    if (r.hybrid) w.attribute("/run", r.name, static_cast<std::int64_t>(r.hybrid(c)));
+}
 
 std::vector<double> collisions_per_grain_per_cycle(const std::vector<double>& nu, std::size_t np,
                                                    const std::vector<std::uint64_t>& counts, double area,
@@ -24,11 +111,11 @@ std::vector<double> collisions_per_grain_per_cycle(const std::vector<double>& nu
 }
 
 void write_result(const std::string& output, bool overwrite, const ResultInputs& in,
-                  const std::function<void(H5Writer&)>& counters) {
+                  const std::function<void(SchemaWriter&)>& counters) {
   const Scene& s = in.scene;
   const bool bed = s.scene.geometry == GeometryKind::vibrated_bed;
   const RunRecord& rec = in.record;
-  H5Writer w(output, overwrite);
+  SchemaWriter w(output, overwrite, s.scene.mode, s.scene.geometry);
   w.attribute("/scene", "toml", in.scene_toml);
   w.attribute("/run", "mode", std::string(to_string(s.scene.mode)));
   w.attribute("/run", "geometry", std::string(to_string(s.scene.geometry)));

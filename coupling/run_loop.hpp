@@ -139,7 +139,7 @@ class Run {
     write_result(opt_.output, opt_.overwrite,
                  {scene_, scene_toml_, record_, sampler_, phase_space_, lateral_,
                   kHybrid ? &owner_samplers_ : nullptr, c.events},
-                 [&](H5Writer& w) { Solver::write_counters(w, c); });
+                 [&](SchemaWriter& w) { write_counters(w, c); });
     std::error_code ec;
     std::filesystem::remove(cp_path, ec);  // the finished result supersedes the checkpoint
     return 0;
