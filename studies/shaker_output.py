@@ -248,9 +248,7 @@ def _bind(sizes, symbol, n, where):
 
 
 def load(path, check=True):
-    """Every dataset and attribute of the file at path; with check, the shapes of the table's
-    rows for the file's mode and geometry are checked, and a missing row is an error (files of
-    mode hydro, which the table does not describe, are read unchecked)."""
+    """Every dataset and attribute of the file at path, checked (check_shapes) unless told not."""
     out = Output(path)
     with h5py.File(path, "r") as f:
         def visit(name, obj):
@@ -260,15 +258,24 @@ def load(path, check=True):
         for g in ["/"] + ["/" + k for k, v in f.items() if isinstance(v, h5py.Group)]:
             if len(f[g].attrs):
                 out.attrs[g] = {k: _text(v) for k, v in f[g].attrs.items()}
+    if check:
+        check_shapes(out)
+    return out
+
+
+def check_shapes(out):
+    """ValueError unless every row of the table for the file's mode and geometry is there with
+    its shape, each symbol of one size throughout (files of mode hydro, which the table does not
+    describe, pass unchecked)."""
     run = out.attrs.get("/run", {})
     mode, geometry = run.get("mode"), run.get("geometry")
-    if not check or not any(mode in m for _, _, _, _, m, _, _ in SCHEMA):
-        return out
+    if not any(mode in m for _, _, _, _, m, _, _ in SCHEMA):
+        return
     sizes = {}
     for p, a, shape, _, modes, geometries, _ in SCHEMA:
         if mode not in modes or geometry not in geometries:
             continue
-        where = f"{path}:{p}" + (f" attribute {a}" if a else "")
+        where = f"{out.path}:{p}" + (f" attribute {a}" if a else "")
         if a is not None:
             if a not in out.attrs.get(p, {}):
                 raise ValueError(f"{where}: missing")
@@ -281,4 +288,3 @@ def load(path, check=True):
             raise ValueError(f"{where}: shape {got}, the table says [{shape}]")
         for s, n in zip(dims, got):
             _bind(sizes, s, n, where)
-    return out

@@ -1,25 +1,28 @@
 #!/usr/bin/python3
 """Plots nu, T, T_x, T_z against height from a shaker result file (one panel per field, one line
 per sampled phase, shaded one-standard-error bands). Usage: plot_profiles.py RESULT.h5 OUT.png"""
+import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "studies"))
+import shaker_output  # noqa: E402
+
 
 def main(argv):
     if len(argv) != 3:
         print(__doc__, file=sys.stderr)
         return 2
-    with h5py.File(argv[1], "r") as f:
-        z = f["/profiles/z"][()]
-        phases = f["/profiles/phase"][()]
-        fields = {k: (f["/profiles/" + k][()], f["/profiles/" + k + "_err"][()]) for k in ("nu", "T", "Tx", "Tz")}
-        run = dict(f["/run"].attrs)
+    f = shaker_output.load(argv[1])
+    z = f["/profiles/z"]
+    phases = f["/profiles/phase"]
+    fields = {k: (f["/profiles/" + k], f["/profiles/" + k + "_err"]) for k in ("nu", "T", "Tx", "Tz")}
+    run = dict(f.attrs["/run"])
     # Show a temperature only where it is measured to better than 30% (one standard error): the
     # sparse top of the gas otherwise fills the panels with noise.
     for k in ("T", "Tx", "Tz"):

@@ -19,12 +19,14 @@ import os
 import subprocess
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # studies/: shaker_output
+import shaker_output  # noqa: E402
 
 BANDS = [(25.0, 35.0), (35.0, 45.0), (50.0, 60.0)]
 # Speed-for-accuracy knobs, each at the default band (35-45 sigma): label, --set values.
@@ -43,16 +45,16 @@ def run(shaker, scene, out, sets):
 
 
 def profiles(path):
-    with h5py.File(path, "r") as f:
-        z = f["/profiles/z"][()]
-        p = {}
-        for q in ("nu", "T", "Tx", "Tz"):
-            v, e = f["/profiles/" + q][()], f["/profiles/" + q + "_err"][()]
-            p[q] = (np.nanmean(v, axis=0), np.sqrt(np.nansum(e**2, axis=0)) / v.shape[0])
-        tx, ex = p["Tx"]
-        tz, ez = p["Tz"]
-        p["anis"] = (tz / tx, tz / tx * np.sqrt((ez / tz) ** 2 + (ex / tx) ** 2))
-        attrs = dict(f["/run"].attrs)
+    f = shaker_output.load(path)
+    z = f["/profiles/z"]
+    p = {}
+    for q in ("nu", "T", "Tx", "Tz"):
+        v, e = f["/profiles/" + q], f["/profiles/" + q + "_err"]
+        p[q] = (np.nanmean(v, axis=0), np.sqrt(np.nansum(e**2, axis=0)) / v.shape[0])
+    tx, ex = p["Tx"]
+    tz, ez = p["Tz"]
+    p["anis"] = (tz / tx, tz / tx * np.sqrt((ez / tz) ** 2 + (ex / tx) ** 2))
+    attrs = dict(f.attrs["/run"])
     return z, p, attrs
 
 
@@ -205,11 +207,11 @@ def main():
     for lo_, hi_ in BANDS:
         ratio, share = [], []
         for seed in seeds:
-            with h5py.File(jobs[((lo_, hi_), seed)][0], "r") as f:
-                zz = f["/profiles/z"][()]
-                m = (zz >= lo_) & (zz < hi_)
-                t = {o: f[f"/band/T_{o}"][()][:, m] for o in ("md", "dsmc")}
-                w = {o: f[f"/band/nu_{o}"][()][:, m] for o in ("md", "dsmc")}
+            f = shaker_output.load(jobs[((lo_, hi_), seed)][0])
+            zz = f["/profiles/z"]
+            m = (zz >= lo_) & (zz < hi_)
+            t = {o: f[f"/band/T_{o}"][:, m] for o in ("md", "dsmc")}
+            w = {o: f[f"/band/nu_{o}"][:, m] for o in ("md", "dsmc")}
             mean_t = {o: np.nansum(t[o] * w[o]) / np.nansum(np.where(np.isfinite(t[o]), w[o], 0.0)) for o in t}
             ratio.append(mean_t["dsmc"] / mean_t["md"])
             share.append(np.nansum(w["md"]) / (np.nansum(w["md"]) + np.nansum(w["dsmc"])))

@@ -29,12 +29,14 @@ import subprocess
 import sys
 import tomllib
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # studies/: shaker_output
+import shaker_output  # noqa: E402
 
 CLOSURES = ("garzo_dufty", "jenkins_richman")
 LABEL = {"garzo_dufty": "Garzó–Dufty (Enskog, μ_D)", "jenkins_richman": "Jenkins–Richman / Lun"}
@@ -43,11 +45,10 @@ KN_BANDS = [0.0, 0.3, 1.0, 3.0, 10.0, 30.0, np.inf]
 
 
 def load_md(path):
-    with h5py.File(path, "r") as f:
-        p = {k: f["/profiles/" + k][()] for k in ("z", "nu", "T", "Tx", "Tz", "nu_err", "T_err")}
-        toml_text = f["/scene"].attrs["toml"]
-        scene = tomllib.loads(toml_text.decode() if isinstance(toml_text, bytes) else toml_text)
-        run = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f["/run"].attrs.items()}
+    f = shaker_output.load(path)
+    p = {k: f["/profiles/" + k] for k in ("z", "nu", "T", "Tx", "Tz", "nu_err", "T_err")}
+    scene = tomllib.loads(f.attrs["/scene"]["toml"])
+    run = dict(f.attrs["/run"])
     np_ = p["nu"].shape[0]
     d = {"z": p["z"], "scene": scene, "run": run, "phases": np_}
     for k in ("nu", "T", "Tx", "Tz"):
@@ -59,12 +60,12 @@ def load_md(path):
 
 
 def load_hydro(path):
-    with h5py.File(path, "r") as f:
-        h = {k: f["/profiles/" + k][()] for k in ("z", "xi", "q", "knudsen")}
-        h["nu"] = f["/profiles/nu"][0]
-        h["T"] = f["/profiles/T"][0]
-        h["attrs"] = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f["/hydro"].attrs.items()}
-        h["conv"] = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f["/convergence"].attrs.items()}
+    f = shaker_output.load(path)  # mode hydro: read as written (solvers/hydro_run.hpp), unchecked
+    h = {k: f["/profiles/" + k] for k in ("z", "xi", "q", "knudsen")}
+    h["nu"] = f["/profiles/nu"][0]
+    h["T"] = f["/profiles/T"][0]
+    h["attrs"] = dict(f.attrs["/hydro"])
+    h["conv"] = dict(f.attrs["/convergence"])
     return h
 
 

@@ -22,12 +22,14 @@ import sys
 import tomllib
 import warnings
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402,F401
 import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # studies/: shaker_output
+import shaker_output  # noqa: E402
 
 warnings.filterwarnings("ignore", category=RuntimeWarning)  # NaN in empty slabs is expected
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -64,13 +66,16 @@ def load(outdir, case):
     path = os.path.join(outdir, case + ".h5")
     if not os.path.exists(path):
         fail(f"missing result {path} (run studies/paper/run.sh)")
-    with h5py.File(path, "r") as f:
-        d = {k: f["/profiles/" + k][()] for k in f["/profiles"].keys()}
-        d["c_edges"] = f["/vdf/c_edges"][()]
-        d["vdf"] = f["/vdf/counts"][()].astype(float)
-        d["run"] = dict(f["/run"].attrs)
-        toml = f["/scene"].attrs["toml"]
-        d["scene"] = tomllib.loads(toml.decode() if isinstance(toml, bytes) else toml)
+    try:
+        f = shaker_output.load(path)
+    except ValueError as e:  # a file of an older shaker, or not a vibrated-bed result
+        fail(str(e))
+    d = f.group("/profiles")
+    d["c_edges"] = f["/vdf/c_edges"]
+    d["vdf"] = f["/vdf/counts"].astype(float)
+    d["run"] = dict(f.attrs["/run"])
+    d["scene"] = tomllib.loads(f.attrs["/scene"]["toml"])
+    d["file"] = f  # every dataset, for the figures that need more than the profiles
     d["case"] = case
     d["dz"] = d["z"][1] - d["z"][0]
     d["width"] = d["scene"]["box"]["width"]

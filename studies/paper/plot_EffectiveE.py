@@ -12,9 +12,7 @@ Usage: plot_EffectiveE.py [OUTDIR [FIGDIR]]"""
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import os  # noqa: E402
 
-import h5py  # noqa: E402
 import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
@@ -33,12 +31,9 @@ def main(argv):
     for row, (case, title) in enumerate(CASES):
         d = C.load(out, case)
         i = C.iphase(d, 0.25)
-        path = os.path.join(out, case + ".h5")
-        with h5py.File(path, "r") as f:
-            if "/phase_space/vz_counts" not in f:
-                C.fail(f"{path} has no /phase_space histograms (made by an older shaker: run it again)")
-            edges = f["/phase_space/v_edges"][()]
-            hz, hx = f["/phase_space/vz_counts"][()][i], f["/phase_space/vx_counts"][()][i]
+        f = d["file"]
+        edges = f["/phase_space/v_edges"]
+        hz, hx = f["/phase_space/vz_counts"][i], f["/phase_space/vx_counts"][i]
         cycles = d["scene"]["run"]["sample_cycles"]
         scale = (np.pi / 6) / (d["width"] ** 2 * d["dz"] * cycles)
         v = 0.5 * (edges[1:] + edges[:-1])

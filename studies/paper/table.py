@@ -25,7 +25,6 @@ import os
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import h5py  # noqa: E402
 import numpy as np  # noqa: E402
 
 import common as C  # noqa: E402
@@ -40,8 +39,8 @@ def pm(v, e, f="{:.2f}"):
 
 
 def energy_ratio(out, case):
-    with h5py.File(os.path.join(out, case + ".h5"), "r") as f:
-        k, r = f["/energy/kinetic"][()], f["/energy/rotational"][()]
+    f = C.shaker_output.load(os.path.join(out, case + ".h5"))
+    k, r = f["/energy/kinetic"], f["/energy/rotational"]
     h = len(k) // 2
     x = r[h:] / k[h:]
     b = np.array([s.mean() for s in np.array_split(x, 8)])

@@ -20,7 +20,6 @@ Definitions (the paper gives none for some of them; ours are stated here and in 
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
@@ -31,13 +30,14 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "paper"))
 sys.dont_write_bytecode = True  # no __pycache__ in the study folders
 from common import noise_spread, phase_err, window_mean  # noqa: E402
+import shaker_output  # noqa: E402  (studies/, put on the path by common)
 
 
 def load(path):
-    with h5py.File(path, "r") as f:
-        d = {k: f["/profiles/" + k][()] for k in f["/profiles"].keys()}
-        d["run"] = dict(f["/run"].attrs)
-        d["scene"] = f["/scene"].attrs["toml"]
+    f = shaker_output.load(path)
+    d = f.group("/profiles")
+    d["run"] = dict(f.attrs["/run"])
+    d["scene"] = f.attrs["/scene"]["toml"]
     return d
 
 

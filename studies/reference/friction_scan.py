@@ -16,21 +16,22 @@ import glob
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # studies/: shaker_output
+import shaker_output  # noqa: E402
+
 
 def row(path):
-    with h5py.File(path, "r") as f:
-        p = {k: f["/profiles/" + k][()] for k in ("z", "nu", "nu_err", "gamma4", "gamma4_err")}
-        kin, rot = f["/energy/kinetic"][()], f["/energy/rotational"][()]
-        import tomllib
-        toml = f["/scene"].attrs["toml"]
-        scene = tomllib.loads(toml.decode() if isinstance(toml, bytes) else toml)
+    import tomllib
+    f = shaker_output.load(path)
+    p = {k: f["/profiles/" + k] for k in ("z", "nu", "nu_err", "gamma4", "gamma4_err")}
+    kin, rot = f["/energy/kinetic"], f["/energy/rotational"]
+    scene = tomllib.loads(f.attrs["/scene"]["toml"])
     z, nu = p["z"], np.nan_to_num(p["nu"])
     m = nu.mean(0)
     at = lambda a, h: np.nanmean(a[:, int(np.argmin(np.abs(z - h)))])  # noqa: E731

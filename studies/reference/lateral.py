@@ -33,25 +33,27 @@ The same statistics are printed for v_x (noise from /profiles/Tx).
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # studies/: shaker_output
+import shaker_output  # noqa: E402
+
 
 def load(path):
-    with h5py.File(path, "r") as f:
-        if "/lateral" not in f:
-            sys.exit(f"{path}: no /lateral map (a vibrated_bed result of a shaker with the lateral map is needed)")
-        d = {k: f["/lateral/" + k][()] for k in f["/lateral"].keys()}  # every map the file has
-        for k in ("z", "nu", "Tz", "Tx", "Tx_err", "gamma4", "phase"):
-            d[k] = f["/profiles/" + k][()]
-        d["vdf"] = f["/vdf/counts"][()]
-        d["grains"] = int(f["/run"].attrs["grains"])
-        toml = f["/scene"].attrs["toml"]
-        d["scene"] = toml.decode() if isinstance(toml, bytes) else toml
+    f = shaker_output.load(path, check=False)
+    if "/lateral/counts" not in f:
+        sys.exit(f"{path}: no /lateral map (a vibrated_bed result of a shaker with the lateral map is needed)")
+    shaker_output.check_shapes(f)
+    d = f.group("/lateral")  # every map the file has
+    for k in ("z", "nu", "Tz", "Tx", "Tx_err", "gamma4", "phase"):
+        d[k] = f["/profiles/" + k]
+    d["vdf"] = f["/vdf/counts"]
+    d["grains"] = int(f.attrs["/run"]["grains"])
+    d["scene"] = f.attrs["/scene"]["toml"]
     return d
 
 

@@ -19,8 +19,10 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "studies"))
+import shaker_output  # noqa: E402
 
 SEEDS = range(1, 7)
 REGIONS = {"below": (5.0, 35.0), "band": (35.0, 45.0), "above": (45.0, 100.0)}
@@ -29,11 +31,11 @@ REGIONS = {"below": (5.0, 35.0), "band": (35.0, 45.0), "above": (45.0, 100.0)}
 def run(shaker, scene, out, mode, seed):
     subprocess.run([shaker, "run", scene, "-o", out, "--force", "--quiet", "--set", f'scene.mode="{mode}"',
                     "--set", f"scene.seed={seed}"], check=True)
-    with h5py.File(out, "r") as f:
-        z = f["/profiles/z"][()]
-        nu = np.nanmean(f["/profiles/nu"][()], axis=0)
-        T = np.nanmean(f["/profiles/T"][()], axis=0)
-        an = np.nanmean(f["/profiles/Tz"][()] / f["/profiles/Tx"][()], axis=0)
+    f = shaker_output.load(out)
+    z = f["/profiles/z"]
+    nu = np.nanmean(f["/profiles/nu"], axis=0)
+    T = np.nanmean(f["/profiles/T"], axis=0)
+    an = np.nanmean(f["/profiles/Tz"] / f["/profiles/Tx"], axis=0)
     out = {}
     for name, (lo, hi) in REGIONS.items():
         m = (z >= lo) & (z < hi)
