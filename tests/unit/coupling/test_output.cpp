@@ -1,12 +1,13 @@
-// The output table: the writer refuses what the table lacks and every row of a mode is written
-// (tiny runs of each mode), N_coll(z), and the generated docs/output.md and studies loader
-// against the committed ones.
+// The output table: the writer refuses what the table lacks, every row of a mode is written and
+// read back by the studies' loader (tiny runs of each mode), N_coll(z), and the generated
+// docs/output.md and studies loader against the committed ones.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <algorithm>
+#include <cstdlib>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -95,6 +96,10 @@ void expect_every_row(const std::string& scene_file) {
     }
   }
   EXPECT_GT(rows, 20) << scene_file;
+  // The studies' loader reads it and finds every row with its shape.
+  const std::string cmd = "/usr/bin/python3 -B -c \"import sys; sys.path.insert(0, '" + std::string(SHAKER_SOURCE_DIR) +
+                          "/studies'); import shaker_output; shaker_output.load(sys.argv[1])\" " + out;
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::filesystem::remove_all(dir);
 }
 
