@@ -256,11 +256,11 @@ std::string output_reference_page() {
       << "| path | shape | unit | modes | geometry | meaning |\n| --- | --- | --- | --- | --- | --- |\n";
     for (const OutputRow& r : output_schema()) {
       if (section_of(r) != sec) continue;
-      const std::string path = r.path;
-      const std::string name = r.attribute ? "`" + path + "` attribute `" + r.attribute + "`" : "`" + path + "`";
-      const std::string shape = r.attribute ? std::string(r.shape) : "[" + std::string(r.shape) + "]";
-      o << "| " << name << " | " << shape << " | " << r.unit << " | " << solvers_text(r.solvers) << " | "
-        << geometries_text(r.geometries) << " | " << r.doc << " |\n";
+      o << "| `" << r.path << "`";
+      if (r.attribute) o << " attribute `" << r.attribute << "` | " << r.shape;
+      else o << " | [" << r.shape << "]";
+      o << " | " << r.unit << " | " << solvers_text(r.solvers) << " | " << geometries_text(r.geometries) << " | " << r.doc
+        << " |\n";
     }
   }
   o << "\n## Files\n\n"
