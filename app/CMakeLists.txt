@@ -5,5 +5,5 @@ set_target_properties(shaker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINAR
 
 # Reference pages generated from the code's tables (docs/scene.md), for developers.
 add_executable(shaker-docs shaker_docs.cpp)
-target_link_libraries(shaker-docs PRIVATE shaker::core shaker_warnings)
+target_link_libraries(shaker-docs PRIVATE shaker::core shaker::coupling shaker_warnings)
 set_target_properties(shaker-docs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -7,12 +7,15 @@
 #include <vector>
 
 #include "core/scene_doc.hpp"
+#include "coupling/output_schema.hpp"
 
 namespace {
 
 // One entry per generated page: the subcommand and the function that writes the page.
 const std::vector<std::pair<std::string, std::string (*)()>> kPages = {
     {"scene", shaker::scene_reference_page},
+    {"output", shaker::output_reference_page},
+    {"python", shaker::output_python_schema},
 };
 
 }  // namespace
@@ -25,7 +28,7 @@ int main(int argc, char** argv) {
       return 0;
     }
   }
-  std::cerr << "usage: shaker-docs PAGE > docs/PAGE.md, PAGE one of:";
+  std::cerr << "usage: shaker-docs PAGE (scene > docs/scene.md, output > docs/output.md, python > studies/shaker_output.py); PAGE one of:";
   for (const auto& p : kPages) std::cerr << " " << p.first;
   std::cerr << "\n";
   return 2;

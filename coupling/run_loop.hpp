@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/lateral_map.hpp"
+#include "core/particle_solver.hpp"
 #include "core/phase_space.hpp"
 #include "core/profile_sampler.hpp"
 #include "core/progress.hpp"
@@ -42,6 +43,7 @@ class SignalGuard {
 int pending_signal();  // the last signal recorded, or 0
 
 template <class Solver>
+  requires ParticleSolver<typename Solver::Simulation>
 class Run {
  public:
   Run(Scene scene, std::string scene_toml, const RunOptions& opt)

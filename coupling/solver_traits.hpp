@@ -1,8 +1,8 @@
-// What the driver needs of each solver beyond the shared interface of md::Simulation,
-// kinetic::Simulation and hybrid::Simulation (advance_to, grains, budget, counters, energies,
-// collision observer, export_state): its parameters, initial state, cube time scale, checkpoint
-// tag and state; its /run counters come from the output table (coupling/output_schema.cpp).
+// What the driver needs of each solver beyond the ParticleSolver interface
+// (core/particle_solver.hpp): its parameters from the scene, initial state, cube time scale,
+// checkpoint tag and state; its /run counters come from the output table (output_schema.cpp).
 #pragma once
+#include "core/particle_solver.hpp"
 #include "core/scene.hpp"
 #include "coupling/checkpoint.hpp"
 #include "coupling/dsmc_setup.hpp"
@@ -14,8 +14,8 @@ namespace shaker {
 
 struct MdSolver {
   using Simulation = md::Simulation;
-  using Params = md::MDParams;
-  using State = md::MDState;
+  using Params = Simulation::Params;
+  using State = Simulation::State;
   static Params params(const Scene& s) { return md_params(s); }
   static double cube_omega0(const Scene& s) { return cube_collision_frequency(s); }
   static State initial_state(const Scene& s, const Params& p) { return md_initial_state(s, p); }
@@ -26,8 +26,8 @@ struct MdSolver {
 // Weight 1 (scene_check): simulator events are grain events.
 struct DsmcSolver {
   using Simulation = kinetic::Simulation;
-  using Params = kinetic::DsmcParams;
-  using State = kinetic::DsmcState;
+  using Params = Simulation::Params;
+  using State = Simulation::State;
   static Params params(const Scene& s) { return dsmc_params(s); }
   static double cube_omega0(const Scene& s) { return dsmc_cube_collision_frequency(s); }
   static State initial_state(const Scene& s, const Params& p) { return dsmc_initial_state(s, p); }
@@ -38,8 +38,8 @@ struct DsmcSolver {
 // MD near the plate, DSMC above (coupling/hybrid.hpp).
 struct HybridSolver {
   using Simulation = hybrid::Simulation;
-  using Params = hybrid::HybridParams;
-  using State = hybrid::HybridState;
+  using Params = Simulation::Params;
+  using State = Simulation::State;
   static Params params(const Scene& s) { return hybrid_params(s); }
   static double cube_omega0(const Scene& s) { return cube_collision_frequency(s); }  // (no cube hybrid)
   static State initial_state(const Scene& s, const Params& p) { return hybrid_initial_state(s, p); }
