@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""PNG of the density profiles of the two convergence beds of docs/dsmc.md at several layer heights:
+"""PNG of the density profiles of the two convergence beds of docs/dsmc_results.md at several layer heights:
 the 3 grains/sigma^2 bed (a floating layer with a cusped peak that sharpens as the layers are
 refined) and the 2.5 grains/sigma^2 bed (a smooth hump the layers resolve).
 

@@ -5,7 +5,7 @@ Runs the scene in mode "md" (the reference) and in mode "hybrid" with each band
 T(z), T_z(z)/T_x(z) averaged over the sampled phases; for each configuration the mean over the
 seeds, with the seed-to-seed standard error as the error bar. (The runs' own error bars are
 not used: in the dense layer they still fall short of the seed-to-seed scatter by 1.2-1.6x,
-docs/output.md, because the layer's fluctuations outlive what a run of 40-80 cycles can
+docs/validation.md §3.1, because the layer's fluctuations outlive what a run of 40-80 cycles can
 resolve.) It reports, in three regions (below the band, in it, above it up to z_max), the mean
 relative deviation of the hybrid from MD and chi^2/dof of the deviations in units of the
 combined error bar (about 1 when they agree within the statistics).

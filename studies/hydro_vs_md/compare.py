@@ -13,7 +13,7 @@ compares the time-averaged MD profiles of nu and T in the steady region with the
 - OUTDIR/hydro_vs_md.md: the deviation tables by height band and by Knudsen band, and the run data
   (effective restitution, boundary data, convergence, backend agreement);
 - with --update-docs, the same table and figure replace the section between the markers
-  "<!-- hydro_vs_md:begin -->" and "<!-- hydro_vs_md:end -->" of docs/hydro.md.
+  "<!-- hydro_vs_md:begin -->" and "<!-- hydro_vs_md:end -->" of docs/hydro_results.md.
 
 Definitions: time average = mean over the sampled phases; its standard error = sqrt(mean(err^2)/np)
 (phases of the same cycles are correlated, so this is a lower bound); MD bins are used where every
@@ -131,7 +131,7 @@ def main():
     ap.add_argument("--shaker", default=os.path.join(here, "..", "..", "build", "shaker"))
     ap.add_argument("--scene", default=os.path.join(here, "hydro.toml"))
     ap.add_argument("--z0", type=float, default=35.0)
-    ap.add_argument("--update-docs", default=None, help="docs/hydro.md to update between the markers")
+    ap.add_argument("--update-docs", default=None, help="docs/hydro_results.md to update between the markers")
     a = ap.parse_args()
     here = os.path.dirname(os.path.abspath(__file__))
     md_path = os.path.abspath(a.md)

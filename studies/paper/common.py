@@ -8,7 +8,7 @@ Conventions (the paper's where it states them, ours otherwise):
 - phase ft = 0 at the plate's mean position moving up; the paper's ft = -0.2 is ft = 0.8 here;
 - time averages are plain means over the uniformly spaced phases ft = 0, 0.1, ..., 0.9 (the paper:
   60 phases); ft = 0.25 (also sampled, for EffectiveE) is left out of them;
-- error bars are one standard error (jackknife over batches of cycles with an AR(1) factor, docs/output.md);
+- error bars are one standard error (jackknife over batches of cycles with an AR(1) factor, docs/physics.md §7; calibrated in docs/validation.md §3);
   the error of a mean over phases is the mean of the phases' errors, the bound for fully
   correlated phases: the same grains are seen at every phase of a cycle, and in the nearly
   collisionless region with nearly the same velocities (treating them as independent would
@@ -229,7 +229,7 @@ def window_mean(d, key, z0, z1, phases=None):
     phases removes their independent noise and leaves the layer's slow fluctuations, which span
     batches, and one run's ~10 batches can neither show that correlation significantly nor
     afford the sampler's small-sample bias correction (which, applied, overshoots). Calibrated on
-    16 seeds of the default scene (docs/output.md, `/profiles/jackknife`). Files without
+    16 seeds of the default scene (docs/validation.md §3.2). Files without
     /profiles/jackknife get the mean of the slabs' errors instead, the error for fully
     correlated slabs, an upper bound when the correlations are positive. Only (phase, slab)
     cells with an estimate in every batch are averaged."""

@@ -6,7 +6,7 @@ errors; 1 is right, each ratio has a relative error of about 1/sqrt(2 (n - 1)) f
 slabs' own errors combined as independent are shown beside it.
 Usage: window_check.py DIR   (every DIR/*.h5 a seed of the same scene, at least 3), e.g. after
   for s in $(seq 16); do build/shaker run scenes/default.toml -o DIR/s$s.h5 --set scene.seed=$s; done
-Prints a markdown table (the calibration in docs/output.md, /profiles/jackknife)."""
+Prints a markdown table (the calibration of docs/validation.md §3.2)."""
 import glob
 import os
 import sys

@@ -39,7 +39,7 @@ check "seed_check.py against itself: rms 0 over every case" \
 $py "$SRC/studies/paper/window_check.py" "$tmp/out" >"$tmp/window.md" 2>&1
 check "window_check.py: a row per window" "[ \$(grep -c '^| gamma\|^| nu\|^| T' \"$tmp/window.md\") -eq 12 ]"
 check "size_effect.png written" "[ -s \"$tmp/figs/size_effect.png\" ]"
-# the DSMC convergence plots of docs/dsmc.md, from the committed data
+# the DSMC convergence plots of docs/dsmc_results.md, from the committed data
 for d in dsmc_convergence dsmc_convergence_resolved; do
   $py "$SRC/docs/$d.py" "$SRC/docs/$d.csv" "$tmp/figs/$d.png" >/dev/null 2>"$tmp/$d.err"
   check "docs/$d.py writes its figure" "[ -s \"$tmp/figs/$d.png\" ]"
