@@ -1,16 +1,8 @@
-// Benchmark of the DSMC on one core: particle moves (simulator free flights) per second and
-// collisions per second for a dilute gas, by default 10^6 simulators in a periodic cube.
-//
-// Usage: bench_dsmc [N [STEPS [MODEL [GEOMETRY]]]]
-//   N         simulators (default 1000000)
-//   STEPS     time steps timed after 5 warm-up steps (default 40)
-//   MODEL     boltzmann | enskog (default boltzmann)
-//   GEOMETRY  cube | bed (default cube). bed: the paper's forcing (e = 0.9, walton, mu = 0.5,
-//             beta0 = 0.35, A = 3, 169 Hz) on a square bottom holding N grains at the paper's
-//             3.33 per sigma^2, default [dsmc] knobs, after 20 cycles of warm-up.
-// cube: volume fraction 0.0025 (mean free path 47 sigma), elastic smooth grains at T = 1, cells of
-// about a third of the mean free path (about 20 simulators per cell), time step a fifth of the mean
-// free time.
+// Benchmark of the DSMC on one core: particle moves (simulator free flights) and collisions per
+// second, by default for a dilute gas of 10^6 simulators in a periodic cube.
+// Usage: bench_dsmc [N [STEPS [MODEL [GEOMETRY]]]]  (defaults 1000000 40 boltzmann cube): N
+//   simulators, STEPS timed after 5 warm-up steps, MODEL boltzmann | enskog, GEOMETRY cube | bed
+//   (the paper's vibrated bed).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -57,6 +49,9 @@ int main(int argc, char** argv) {
   DsmcState s;
   double warm = 0.0;
   if (geometry == "cube") {
+    // Volume fraction 0.0025 (mean free path 47 sigma), elastic smooth grains at T = 1, cells of
+    // about a third of the mean free path (about 20 simulators per cell), time step a fifth of
+    // the mean free time.
     const double nu = 0.0025, dens = nu * 6.0 / std::numbers::pi;
     const double L = std::cbrt(static_cast<double>(n) / dens);
     const double lambda = 1.0 / (std::sqrt(2.0) * std::numbers::pi * dens);
@@ -73,6 +68,9 @@ int main(int argc, char** argv) {
     std::printf("periodic cube: N = %zu, L = %.1f, nu = %.4f, lambda = %.1f, cells %.1f, dt = %.3f tau\n", n,
                 L, nu, lambda, p.cell_width, 0.2);
   } else {
+    // The paper's forcing (e = 0.9, walton, mu = 0.5, beta0 = 0.35, A = 3, 169 Hz) on a square
+    // bottom holding N grains at the paper's 3.33 per sigma^2, default [dsmc] knobs, after 20
+    // cycles of warm-up.
     const double w = std::sqrt(static_cast<double>(n) / 3.333);
     p.geometry = Geometry::vibrated_bed;
     p.width_x = p.width_y = w;

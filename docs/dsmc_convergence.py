@@ -3,11 +3,6 @@
 validation test DsmcConvergence.TimeStepAndCellHeight, tests/validation/dsmc/).
 
     /usr/bin/python3 docs/dsmc_convergence.py [CSV] [PNG]
-
-Plots |X(h) - X_inf| against the knob h in units of the densest layer's mean free time / path,
-X = grain-grain collisions per grain per cycle, X_inf the limit fitted by the test (free
-parameter of X(h) = X_inf + C h^p), with the replica standard errors, the fitted power laws and a
-slope-2 guide. Open symbols: X above the fitted limit.
 """
 import csv
 import sys
@@ -17,6 +12,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+# Plots |X(h) - X_inf| against the knob h in units of the densest layer's mean free time / path,
+# X = grain-grain collisions per grain per cycle, X_inf the limit fitted by the test (free
+# parameter of X(h) = X_inf + C h^p), with the replica standard errors, the fitted power laws and
+# a slope-2 guide. Open symbols: X above the fitted limit.
 
 src = sys.argv[1] if len(sys.argv) > 1 else "docs/dsmc_convergence.csv"
 dst = sys.argv[2] if len(sys.argv) > 2 else "docs/dsmc_convergence.png"

@@ -3,14 +3,7 @@
 docs/dsmc_convergence_resolved.csv (written by the validation test
 DsmcConvergence.CellHeightResolvedBed, tests/validation/dsmc/validate_dsmc_convergence.cpp).
 
-    /usr/bin/python3 docs/dsmc_convergence_resolved.py [CSV] [PNG]
-
-Left: the collision rate X (grain-grain collisions per grain per cycle) against the layer height
-at each weight W, with the replica standard errors and the joint fit
-X = X_inf + C dz^p + D W / dz. Right: the cell-height error proper, X - X_inf - D W / dz, on log
-axes against dz / lambda (lambda: mean free path of the densest 1-sigma slab), with C dz^p and a
-slope-2 guide; open symbols: error of the other sign.
-"""
+    /usr/bin/python3 docs/dsmc_convergence_resolved.py [CSV] [PNG]"""
 import csv
 import sys
 
@@ -19,6 +12,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+# Left: the collision rate X (grain-grain collisions per grain per cycle) against the layer height
+# at each weight W, with the replica standard errors and the joint fit
+# X = X_inf + C dz^p + D W / dz. Right: the cell-height error proper, X - X_inf - D W / dz, on log
+# axes against dz / lambda (lambda: mean free path of the densest 1-sigma slab), with C dz^p and a
+# slope-2 guide; open symbols: error of the other sign.
 
 src = sys.argv[1] if len(sys.argv) > 1 else "docs/dsmc_convergence_resolved.csv"
 dst = sys.argv[2] if len(sys.argv) > 2 else "docs/dsmc_convergence_resolved.png"

@@ -1,13 +1,8 @@
 #!/usr/bin/python3
-"""PNG of the density profiles of the two convergence beds of docs/dsmc_results.md at several layer heights:
-the 3 grains/sigma^2 bed (a floating layer with a cusped peak that sharpens as the layers are
-refined) and the 2.5 grains/sigma^2 bed (a smooth hump the layers resolve).
+"""PNG of the density profiles of the two convergence beds of docs/dsmc_results.md (3 and
+2.5 grains/sigma^2) at several layer heights, from runs of build/tests/validation/dsmc/dsmc_bed_probe.
 
     /usr/bin/python3 docs/dsmc_profiles.py [BUILD_DIR] [PNG]
-
-Runs build/tests/validation/dsmc/dsmc_bed_probe (weight 1/4, dt = phi/32 periods, 30 + 200
-cycles, seed 1) once per bed and layer height, about a minute in all, and plots the volume
-fraction averaged over 8 phases per cycle.
 """
 import os
 import subprocess
@@ -26,6 +21,10 @@ probe = os.path.join(build, "tests/validation/dsmc/dsmc_bed_probe")
 if not os.access(probe, os.X_OK):
     sys.exit(f"error: {probe}: not found (build the project first)")
 
+# The 3 grains/sigma^2 bed is a floating layer with a cusped peak that sharpens as the layers are
+# refined; the 2.5 grains/sigma^2 bed a smooth hump the layers resolve. One probe run per bed and
+# layer height (weight 1/4, dt = phi/32 periods, 30 + 200 cycles, seed 1); the volume fraction is
+# averaged over 8 phases per cycle.
 heights = (2.0, 1.0, 0.25, 0.125)
 fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
 with tempfile.TemporaryDirectory() as tmp:

@@ -1,18 +1,8 @@
-"""Hybrid against pure MD on one scene, for several band positions.
+"""Hybrid against pure MD on one scene, for several band positions and the speed-for-accuracy knobs.
 
-Runs the scene in mode "md" (the reference) and in mode "hybrid" with each band
-[bottom, top], for seeds 1..S, two runs at a time. For each run it takes the profiles nu(z),
-T(z), T_z(z)/T_x(z) averaged over the sampled phases; for each configuration the mean over the
-seeds, with the seed-to-seed standard error as the error bar. (The runs' own error bars are
-not used: in the dense layer they still fall short of the seed-to-seed scatter by 1.2-1.6x,
-docs/validation.md §3.1, because the layer's fluctuations outlive what a run of 40-80 cycles can
-resolve.) It reports, in three regions (below the band, in it, above it up to z_max), the mean
-relative deviation of the hybrid from MD and chi^2/dof of the deviations in units of the
-combined error bar (about 1 when they agree within the statistics).
-It also runs the speed-for-accuracy knobs (exchange_interval, dsmc.time_step) at the default band.
-Writes OUT/hybrid_vs_md.png (profiles and relative deviations, bands shaded) and
-OUT/hybrid_vs_md.md (the tables, wall times and the band's handover counts).
-"""
+Runs the scene in mode "md" and in mode "hybrid" per configuration, seeds 1..S, two runs at a time;
+writes OUT/hybrid_vs_md.png (profiles and relative deviations, bands shaded) and OUT/hybrid_vs_md.md
+(deviation tables by region, Welch's t, wall times and the band's handover counts)."""
 import argparse
 import concurrent.futures as cf
 import os
@@ -45,6 +35,7 @@ def run(shaker, scene, out, sets):
 
 
 def profiles(path):
+    """nu(z), T(z), T_x, T_z and T_z/T_x averaged over the sampled phases, with errors; /run attributes."""
     f = shaker_output.load(path)
     z = f["/profiles/z"]
     p = {}
@@ -58,6 +49,9 @@ def profiles(path):
     return z, p, attrs
 
 
+# Per region (below the band, in it, above it up to Z_MAX): the mean relative deviation of the
+# hybrid from MD and chi^2/dof of the deviations in units of the combined error bar (about 1 when
+# they agree within the statistics).
 def region_stats(z, ref, hyb, lo, hi):
     m = (z >= lo) & (z < hi)
     (a, ea), (b, eb) = ref, hyb
@@ -100,6 +94,10 @@ def main():
             for f in futs:
                 f.result()
 
+    # Per configuration the mean over the seeds, with the seed-to-seed standard error as the error
+    # bar. The runs' own error bars are not used: in the dense layer they fall short of the
+    # seed-to-seed scatter (docs/validation.md §3.1), because the layer's fluctuations outlive what
+    # a run of 40-80 cycles can resolve.
     def combined(key):
         runs = [profiles(jobs[(key, seed)][0]) for seed in seeds]
         z = runs[0][0]

@@ -1,27 +1,9 @@
 #!/usr/bin/python3
-"""Steady continuum profiles against the pure-MD reference case.
-
+"""Steady continuum profiles against the pure-MD reference case: per closure (Garzo-Dufty,
+Jenkins-Richman) `shaker run` in mode hydro on the MD result's boundary data, compared with the
+time-averaged MD nu and T in the steady region; writes OUTDIR/hydro_vs_md.png and .md.
 Usage: compare.py MD.h5 OUTDIR [--shaker BUILD/shaker] [--scene hydro.toml] [--z0 35]
-                  [--update-docs DOCS/hydro.md]
-
-For each closure (Garzo-Dufty, Jenkins-Richman) runs `shaker run` in mode hydro with the MD result
-as boundary data (T(z0) and the mass above z0, time averaged over the sampled phases), then
-compares the time-averaged MD profiles of nu and T in the steady region with the continuum ones:
-
-- OUTDIR/hydro_vs_md.png: nu(z) and T(z) from MD (with T_x, T_z) and both closures; the relative
-  deviation against height and against the local Knudsen number;
-- OUTDIR/hydro_vs_md.md: the deviation tables by height band and by Knudsen band, and the run data
-  (effective restitution, boundary data, convergence, backend agreement);
-- with --update-docs, the same table and figure replace the section between the markers
-  "<!-- hydro_vs_md:begin -->" and "<!-- hydro_vs_md:end -->" of docs/hydro_results.md.
-
-Definitions: time average = mean over the sampled phases; its standard error = sqrt(mean(err^2)/np)
-(phases of the same cycles are correlated, so this is a lower bound); MD bins are used where every
-phase has grains. Local Knudsen number Kn = lambda / l_nu with the paper's lambda = sqrt(pi) /
-(12 sqrt(2) nu) and l_nu = 1/|d ln nu/dz| from a least-squares line through ln nu over +-5 bins of
-the MD profile. Deviation = continuum / MD - 1, the continuum profile interpolated (linearly in
-ln nu and T) to the MD bin centres.
-"""
+                  [--update-docs DOCS/hydro_results.md]"""
 import argparse
 import os
 import shutil
@@ -44,6 +26,8 @@ HEIGHT_BANDS = [35, 45, 60, 80, 100, 140, 200, 300]
 KN_BANDS = [0.0, 0.3, 1.0, 3.0, 10.0, 30.0, np.inf]
 
 
+# Time average = mean over the sampled phases; its standard error = sqrt(mean(err^2)/np) (phases
+# of the same cycles are correlated, so this is a lower bound).
 def load_md(path):
     f = shaker_output.load(path)
     p = {k: f["/profiles/" + k] for k in ("z", "nu", "T", "Tx", "Tz", "nu_err", "T_err")}
@@ -91,6 +75,8 @@ def run_hydro(shaker, scene, md_path, md_scene, z0, closure, backend, out):
     return load_hydro(out)
 
 
+# Kn = lambda / l_nu with the paper's lambda = sqrt(pi) / (12 sqrt(2) nu) and l_nu = 1/|d ln nu/dz|
+# from a least-squares line through ln nu over +-half bins of the MD profile.
 def local_knudsen(z, nu, half=5):
     kn = np.full(len(z), np.nan)
     for i in range(len(z)):
@@ -125,13 +111,22 @@ def band_table(key, edges, md, devs, fmt_edge):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("md")
-    ap.add_argument("outdir")
+    ap.add_argument("md", help="the pure-MD result (HDF5) giving the boundary data and the reference profiles")
+    ap.add_argument("outdir", help="writes hydro_vs_md.png (nu(z) and T(z) from MD, with T_x and T_z, and both "
+                    "closures; the relative deviation against height and against the local Knudsen number) and "
+                    "hydro_vs_md.md (the deviation tables by height band and by Knudsen band, and the run data: "
+                    "effective restitution, boundary data, convergence, backend agreement)")
     here = os.path.dirname(os.path.abspath(__file__))
-    ap.add_argument("--shaker", default=os.path.join(here, "..", "..", "build", "shaker"))
-    ap.add_argument("--scene", default=os.path.join(here, "hydro.toml"))
-    ap.add_argument("--z0", type=float, default=35.0)
-    ap.add_argument("--update-docs", default=None, help="docs/hydro_results.md to update between the markers")
+    ap.add_argument("--shaker", default=os.path.join(here, "..", "..", "build", "shaker"),
+                    help="the shaker executable (default: build/shaker)")
+    ap.add_argument("--scene", default=os.path.join(here, "hydro.toml"),
+                    help="the hydro scene (default: studies/hydro_vs_md/hydro.toml)")
+    ap.add_argument("--z0", type=float, default=35.0,
+                    help="bottom of the continuum column in sigma; boundary data T(z0) and the mass above z0, "
+                    "time averaged over the sampled phases (default 35)")
+    ap.add_argument("--update-docs", default=None,
+                    help="docs/hydro_results.md to update: the same table and figure replace its section between "
+                    "the markers <!-- hydro_vs_md:begin --> and <!-- hydro_vs_md:end -->")
     a = ap.parse_args()
     here = os.path.dirname(os.path.abspath(__file__))
     md_path = os.path.abspath(a.md)
@@ -160,6 +155,8 @@ def main():
         idx = idx[: gap[0] + 1]
     md["z_sel"] = z[idx]
     md["kn_sel"] = local_knudsen(z[idx], md["nu"][idx])
+    # Deviation = continuum / MD - 1, the continuum interpolated (linearly in ln nu and T) to the
+    # MD bin centres.
     devs = {}
     for c, h in hydro.items():
         nu_h = np.exp(np.interp(md["z_sel"], h["z"], np.log(h["nu"])))

@@ -2,20 +2,7 @@
 
 Every plot script is called as  plot_LABEL.py [OUTDIR [FIGDIR]]  (defaults: studies/paper/out,
 studies/paper/figures) and reads OUTDIR/CASE.h5 as written by `shaker run` (docs/output.md).
-A missing result file or missing data is an error: exit status 2 and a message naming it.
-
-Conventions (the paper's where it states them, ours otherwise):
-- phase ft = 0 at the plate's mean position moving up; the paper's ft = -0.2 is ft = 0.8 here;
-- time averages are plain means over the uniformly spaced phases ft = 0, 0.1, ..., 0.9 (the paper:
-  60 phases); ft = 0.25 (also sampled, for EffectiveE) is left out of them;
-- error bars are one standard error (jackknife over batches of cycles with an AR(1) factor, docs/physics.md §7; calibrated in docs/validation.md §3);
-  the error of a mean over phases is the mean of the phases' errors, the bound for fully
-  correlated phases: the same grains are seen at every phase of a cycle, and in the nearly
-  collisionless region with nearly the same velocities (treating them as independent would
-  shrink the bars by up to sqrt(number of phases));
-- f(c_x) is the pooled histogram /vdf/counts normalised to unit area. Its error bars are Poisson
-  errors inflated by the correlation the batch means see (see vdf()).
-"""
+A missing result file or missing data is an error: exit status 2 and a message naming it."""
 import functools
 import os
 import sys
@@ -33,6 +20,7 @@ import shaker_output  # noqa: E402
 
 warnings.filterwarnings("ignore", category=RuntimeWarning)  # NaN in empty slabs is expected
 HERE = os.path.dirname(os.path.abspath(__file__))
+# Phase ft = 0 at the plate's mean position moving up.
 PAPER_FT_M02 = 0.8          # the paper's ft = -0.2
 SIGMA, G = 165e-6, 9.81
 GSIGMA = G * SIGMA          # 1 g sigma in m^2/s^2
@@ -99,6 +87,13 @@ def uniform_phases(d):
     return idx
 
 
+# Time averages are plain means over the uniformly spaced phases ft = 0, 0.1, ..., 0.9 (the paper:
+# 60 phases); ft = 0.25 (also sampled, for EffectiveE) is left out of them. Error bars are one
+# standard error (jackknife over batches of cycles with an AR(1) factor, docs/physics.md §7;
+# calibrated in docs/validation.md §3). The error of a mean over phases is the mean of the
+# phases' errors, the bound for fully correlated phases: the same grains are seen at every phase
+# of a cycle, and in the nearly collisionless region with nearly the same velocities (treating
+# them as independent would shrink the bars by up to sqrt(number of phases)).
 def time_avg(d, key):
     idx = uniform_phases(d)
     v = d[key][idx]
@@ -112,7 +107,8 @@ def zrange(d, z0, z1):
 
 
 def vdf(d, z0, z1, phases=None):
-    """f(c_x) pooled over slabs z0 <= z < z1 and the given phase indices (default all).
+    """f(c_x) pooled over slabs z0 <= z < z1 and the given phase indices (default all), the
+    histogram /vdf/counts normalised to unit area.
     Returns bin centres, f, standard error of f, total count.
 
     Counts are not independent samples: a grain is seen at every sampled phase of a cycle and, in

@@ -1,16 +1,7 @@
 #!/usr/bin/python3
 """Writes studies/paper/scenes/*.toml, one per case of Moon, Swift & Swinney (the paper).
 Usage: make_scenes.py   (rewrites the scene files; they are committed as written, this script
-only documents and reproduces the arithmetic).
-
-Forcing: V_max = 2 pi f A sigma, a_max = A sigma (2 pi f)^2 = 2 pi f V_max, sigma = 165 um, g = 9.81.
-The paper's caption pairs (0.4 m/s, 43g), (0.55, 60g), (0.66, 72g) all imply f ~ 170 Hz
-(f = a_max / (2 pi V_max)); we keep f = 169 Hz (the reference case's) and set A = V_max/(2 pi f sigma).
-That reproduces both V_max and a_max of the captions, but A = 2.28 sigma for V_max = 0.4 m/s lies
-below the paper's stated (approximate) range 3 sigma < A < 10 sigma: no A >= 3 sigma gives 43g at
-0.4 m/s. The V_max sweep (kurtosis statement, 0.35-0.75 m/s) instead stays inside the stated
-ranges: A = max(3 sigma, V_max/(2 pi 169 Hz sigma)), f = V_max/(2 pi A sigma).
-"""
+only documents and reproduces the arithmetic)."""
 import math
 import os
 
@@ -20,11 +11,19 @@ UNIFORM = [round(0.1 * k, 2) for k in range(10)]           # time averages (CPP,
 PHASES = sorted(set(UNIFORM + [0.25]))                       # + ft = 0.25 (EffectiveE)
 
 
+# Forcing: V_max = 2 pi f A sigma, a_max = A sigma (2 pi f)^2 = 2 pi f V_max, sigma = 165 um, g = 9.81.
+# The paper's caption pairs (0.4 m/s, 43g), (0.55, 60g), (0.66, 72g) all imply f ~ 170 Hz
+# (f = a_max / (2 pi V_max)); we keep f = 169 Hz (the reference case's) and set A = V_max/(2 pi f sigma).
+# That reproduces both V_max and a_max of the captions, but A = 2.28 sigma for V_max = 0.4 m/s lies
+# below the paper's stated (approximate) range 3 sigma < A < 10 sigma: no A >= 3 sigma gives 43g at
+# 0.4 m/s.
 def forcing_f169(v):
     f = 169.0
     return v / (2 * math.pi * f * SIGMA), f
 
 
+# The V_max sweep (kurtosis statement, 0.35-0.75 m/s) instead stays inside the stated ranges:
+# A = max(3 sigma, V_max/(2 pi 169 Hz sigma)), f = V_max/(2 pi A sigma).
 def forcing_in_range(v):
     a = max(3.0, v / (2 * math.pi * 169.0 * SIGMA))
     return a, v / (2 * math.pi * a * SIGMA)

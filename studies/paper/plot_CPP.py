@@ -1,11 +1,8 @@
 #!/usr/bin/python3
 """Fig. CPP: grain-grain collisions per grain per cycle N_coll(z) (solid), time-averaged volume
-fraction nu_avg x 100 (dot-dashed) and time-averaged temperature T_avg x 100 (dashed) of the
-reference case. The paper averages over 60 phases; we average over the 10 sampled phases
-ft = 0, 0.1, ..., 0.9. T_avg is in m^2/s^2 (our reading of the paper's unit: with T in m^2/s^2
-the x100 curves are of the size of N_coll; in g sigma, 1 g sigma = 1.62e-3 m^2/s^2).
-Inset: the same quantities without factors on a log scale. Error bars: one standard error
-(N_coll: Poisson error of the collision count). Usage: plot_CPP.py [OUTDIR [FIGDIR]]"""
+fraction nu_avg x 100 (dot-dashed) and temperature T_avg x 100 (dashed) of the reference case;
+inset: the same without factors on a log scale. Error bars: one standard error.
+Usage: plot_CPP.py [OUTDIR [FIGDIR]]"""
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
@@ -17,12 +14,15 @@ def main(argv):
     out, figdir = C.dirs(argv)
     d = C.load(out, "ref")
     z = d["z"]
+    # The paper averages over 60 phases; we average over the 10 sampled phases ft = 0, 0.1, ..., 0.9.
     nu, nue = C.time_avg(d, "nu")
     T, Te = C.time_avg(d, "T")
+    # T_avg in m^2/s^2, our reading of the paper's unit: in it the x100 curves are of the size of
+    # N_coll (1 g sigma = 1.62e-3 m^2/s^2).
     T, Te = T * C.GSIGMA, Te * C.GSIGMA
     T = np.where(Te < 0.1 * T, T, np.nan)   # drop the sparse top where T is not known to 10%
     nc = d["ncoll"]
-    cnt = d["ncoll_counts"].astype(float)
+    cnt = d["ncoll_counts"].astype(float)  # N_coll's error: Poisson error of the collision count
     nce = np.where(cnt > 0, nc / np.sqrt(np.maximum(cnt, 1)), np.nan)
     fig, ax = C.plt.subplots(figsize=(7, 5))
     ax.plot(z, nc, "k-", lw=1.5, label="N$_{coll}$")

@@ -1,13 +1,7 @@
 #!/usr/bin/python3
 """Fig. EffectiveE: volume fraction in the (z, v_z) and (z, v_x) planes at ft = 0.25 for the
-frictional case (e = 0.9, mu = 0.5) and the frictionless e = 0.7 case at V_max = 0.55 m/s.
-
-Read from /phase_space/{vz,vx}_counts (counts per phase, slab and velocity bin over the sampled
-cycles). The density drawn is nu(z, v) = counts (pi/6) / (area h n_cycles), the volume fraction
-that the grains of one velocity bin contribute to the slab, with bins of
-2 phase_space_vmax / phase_space_bins (0.5 sqrt(g sigma) = 0.02 m/s by default). The paper does
-not state its binning; its contour levels (0.03, 0.3, 0.6, 0.9, 1.2, 1.5) x 1e-3 are drawn on this
-normalisation, so compare shapes and positions, and levels only up to that factor.
+frictional case (e = 0.9, mu = 0.5) and the frictionless e = 0.7 case at V_max = 0.55 m/s, from
+/phase_space/{vz,vx}_counts.
 Usage: plot_EffectiveE.py [OUTDIR [FIGDIR]]"""
 import sys
 
@@ -21,6 +15,12 @@ import numpy as np  # noqa: E402
 
 import common as C  # noqa: E402
 
+# The density drawn is nu(z, v) = counts (pi/6) / (area h n_cycles), the volume fraction that the
+# grains of one velocity bin contribute to the slab, with bins of 2 phase_space_vmax /
+# phase_space_bins (0.5 sqrt(g sigma) = 0.02 m/s by default); counts are per phase, slab and
+# velocity bin over the sampled cycles. The paper does not state its binning; its contour levels
+# (LEVELS) are drawn on this normalisation, so compare shapes and positions, and levels only up to
+# that factor.
 CASES = [("e0.90_mu0.5_V0.55", "frictional, e = 0.9, μ = 0.5"), ("e0.70_mu0_V0.55", "frictionless, e = 0.7")]
 LEVELS = np.array([0.03, 0.3, 0.6, 0.9, 1.2, 1.5]) * 1e-3
 

@@ -1,16 +1,24 @@
 #!/usr/bin/env bash
-# Runs every case of studies/paper/scenes/ (two at a time) and then every plot_*.py.
-# A case whose result OUT/CASE.h5 exists is skipped; one with OUT/CASE.checkpoint.h5 is resumed
-# (`shaker resume`), so an interrupted set continues where it stopped.
+# Runs every case of studies/paper/scenes/ (two at a time) and then every plot_*.py; a case whose
+# OUT/CASE.h5 exists is skipped, one with OUT/CASE.checkpoint.h5 resumed (`shaker resume`).
 # Usage: studies/paper/run.sh [--full] [--jobs N] [--out DIR] [--figs DIR] [--no-plots] [--set KEY=VALUE]...
-#   --full      the paper's width: --set box.width=200 --set grains.count=133328
-#               (default out dir then studies/paper/out_w200, figures docs/figures/paper: the
-#               committed set that docs/validation.md shows)
-#   --jobs N    parallel shaker processes (default 2)
-#   --out DIR   result folder (default studies/paper/out)
-#   --figs DIR  figure folder (default studies/paper/figures; with --full docs/figures/paper)
-#   --set K=V   extra overrides passed to every `shaker run` (e.g. shorter smoke runs)
+#   (the options: run.sh --help)
 set -euo pipefail
+usage() {
+  cat <<'EOF'
+Runs every case of studies/paper/scenes/ (two at a time) and then every plot_*.py.
+A case whose result OUT/CASE.h5 exists is skipped; one with OUT/CASE.checkpoint.h5 is resumed
+(`shaker resume`), so an interrupted set continues where it stopped.
+Usage: studies/paper/run.sh [--full] [--jobs N] [--out DIR] [--figs DIR] [--no-plots] [--set KEY=VALUE]...
+  --full      the paper's width: --set box.width=200 --set grains.count=133328
+              (default out dir then studies/paper/out_w200, figures docs/figures/paper: the
+              committed set that docs/validation.md shows)
+  --jobs N    parallel shaker processes (default 2)
+  --out DIR   result folder (default studies/paper/out)
+  --figs DIR  figure folder (default studies/paper/figures; with --full docs/figures/paper)
+  --set K=V   extra overrides passed to every `shaker run` (e.g. shorter smoke runs)
+EOF
+}
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 shaker="${SHAKER:-$root/build/shaker}"  # SHAKER overrides (tests)
@@ -24,7 +32,7 @@ while [ $# -gt 0 ]; do
     --figs) figs=$2; shift ;;
     --no-plots) plots=0 ;;
     --set) sets+=(--set "$2"); shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) usage; exit 0 ;;
     *) echo "run.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift

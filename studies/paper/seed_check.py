@@ -1,12 +1,9 @@
 #!/usr/bin/python3
-"""Are the error bars right? Compares two independent replicas (different scene.seed) of the
-paper's cases, case by case: the steady-region gamma4 (time average over z_s to z_s + 20 sigma,
-as table.py) and the share of grains above 35 sigma. If the error bars were complete, the
-differences would scatter with an rms of 1 combined error. The steady-region gamma4's error is the
-jackknife of the window average (common.window_mean), which keeps the correlation between slabs.
-Usage: seed_check.py OUT_SEED1 OUT_SEED2   (e.g. studies/paper/out_w200 studies/paper/out_w200_seed2,
-made by run.sh --full and run.sh --full --out studies/paper/out_w200_seed2 --set scene.seed=2)
-Prints a markdown table and the rms of the differences in units of the combined errors."""
+"""Are the error bars right? Compares two replicas (different scene.seed) of the paper's cases,
+case by case: the steady-region gamma4 and the share of grains above 35 sigma; prints a markdown
+table and the rms of the differences in combined errors (1 if the error bars were complete).
+Usage: seed_check.py OUT_SEED1 OUT_SEED2   (e.g. the outputs of run.sh --full and of
+run.sh --full --out studies/paper/out_w200_seed2 --set scene.seed=2)"""
 import os
 import sys
 
@@ -30,6 +27,8 @@ def main(argv):
     z = []
     for c in cases:
         a, b = C.load(o1, c), C.load(o2, c)
+        # Time average over z_s to z_s + 20 sigma, as table.py; its error is the jackknife of the
+        # window average (common.window_mean), which keeps the correlation between slabs.
         ga, gb = steady_gamma4(a), steady_gamma4(b)
         r = (gb[0] - ga[0]) / np.hypot(ga[1], gb[1])
         z.append(r)

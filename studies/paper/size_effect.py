@@ -1,17 +1,9 @@
 #!/usr/bin/python3
 """The horizontal size effect: every case at the reduced width (default run.sh, 50 sigma) against
-the paper's width (run.sh --full, 200 sigma), field by field.
+the paper's width (run.sh --full, 200 sigma), field by field. Prints two markdown tables (all slabs;
+the steady range only) and writes FIGDIR/size_effect.png (the reference case at both widths).
 Usage: size_effect.py [OUT_W50 [OUT_W200 [FIGDIR]]]
-  defaults: studies/paper/out, studies/paper/out_w200, docs/figures/paper
-Prints two markdown tables (all slabs; the steady range only) and writes FIGDIR/size_effect.png (the reference case's profiles at both
-widths).
-
-For each case and field (time averages over the uniform phases, common.time_avg), over the slabs
-1 <= z/sigma < z_top (first table) or z_s <= z/sigma < z_top (second), z_s and z_top being the
-wide run's steady range (common.steady_height), where both errors are finite: the mean relative difference (w50 - w200)/w200 weighted by the
-slabs' inverse variances, chi^2/dof of (w50 - w200)/sqrt(err50^2 + err200^2), and the largest
-|difference| in standard errors. chi^2/dof near 1 means the two widths agree within their error
-bars; a larger value with a small relative difference is a real but small size effect."""
+  defaults: studies/paper/out, studies/paper/out_w200, docs/figures/paper"""
 import os
 import sys
 
@@ -23,6 +15,13 @@ import common as C  # noqa: E402
 FIELDS = [("nu", "ν"), ("T", "T"), ("Tx", "T_x"), ("Tz", "T_z"), ("gamma4", "γ4")]
 
 
+# For a case and field (time averages over the uniform phases, common.time_avg), over the slabs
+# 1 <= z/sigma < z_top (first table) or z_s <= z/sigma < z_top (second), z_s and z_top being the
+# wide run's steady range (common.steady_height), where both errors are finite: the mean relative
+# difference (w50 - w200)/w200 weighted by the slabs' inverse variances, chi^2/dof of
+# (w50 - w200)/sqrt(err50^2 + err200^2), and the largest |difference| in standard errors.
+# chi^2/dof near 1 means the two widths agree within their error bars; a larger value with a small
+# relative difference is a real but small size effect.
 def compare(d50, d200, key, steady_only):
     zs, top = C.steady_height(d200)
     z0 = zs if steady_only else 1.0

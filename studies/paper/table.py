@@ -1,26 +1,9 @@
 #!/usr/bin/python3
 """The paper's numbers (docs/physics.md §9) beside ours, computed from a results folder of
-studies/paper/run.sh, as a markdown table for docs/validation.md.
+studies/paper/run.sh, as a markdown table for docs/validation.md; every row is computed from the
+HDF5 outputs, with our definitions where the paper gives none (in the comments).
 Usage: table.py [OUTDIR ...] [> table.md]   (default OUTDIR: studies/paper/out); one column of
-ours per OUTDIR (e.g. out_w200 out: the paper's width beside the reduced one)
-
-Every row is computed here from the HDF5 outputs; definitions (the paper gives none for most):
-- z_s: common.steady_height (phase-to-phase spread of nu and T below 10% or below what noise gives
-  in 999 slabs of 1000, from the errors of the phases' deviations from their average, over the
-  uniform phases; common.noise_spread);
-- shares: sums of the time-averaged nu over slabs above a height / over all slabs;
-- T_z > T_x: share of steady slabs where the time averages differ by more than 2 s.e.;
-- gamma3: mean over the uniform phases and the slabs of the steady range, with the jackknife
-  error of that mean (common.window_mean; gamma4 at a height likewise for its slab);
-- gamma4 time invariant above: the lowest height above the density peak from which 10
-  consecutive slabs have a phase-to-phase spread of gamma4 below what noise gives (as z_s);
-- lambda = sqrt(pi)/(12 sqrt(2) nu_avg) (the paper's formula), l_nu from 10-sigma exponential
-  pieces (plot_mfpKn.py), Kn = lambda/l_nu;
-- steady-region gamma4: time average over z_s to z_s + 20 sigma (plot_kurtosis_Vmax.py), error
-  as for gamma3;
-- alpha: stretched-exponential slopes of plot_lnlnYF.py / plot_lnlnNF.py (same windows);
-- E_rot/E_tr: mean of the /energy series over its second half (the sampled cycles).
-Error bars: one standard error (jackknife over batches of cycles with an AR(1) factor, docs/output.md)."""
+ours per OUTDIR (e.g. out_w200 out: the paper's width beside the reduced one)"""
 import os
 import sys
 
@@ -38,6 +21,7 @@ def pm(v, e, f="{:.2f}"):
     return (f + " ± " + f).format(v, e)
 
 
+# E_rot/E_tr: mean of the /energy series over its second half (the sampled cycles).
 def energy_ratio(out, case):
     f = C.shaker_output.load(os.path.join(out, case + ".h5"))
     k, r = f["/energy/kinetic"], f["/energy/rotational"]
@@ -66,11 +50,14 @@ def gamma4_invariant_from(d, top, window=10):
     return np.nan
 
 
+# Steady-region gamma4: time average over z_s to z_s + 20 sigma (plot_kurtosis_Vmax.py), with the
+# jackknife error of that mean (common.window_mean).
 def steady_gamma4(d):
     zs, _ = C.steady_height(d)
     return C.window_mean(d, "gamma4", zs, zs + 20)
 
 
+# alpha: stretched-exponential slopes of plot_lnlnYF.py / plot_lnlnNF.py (same windows).
 def alphas(out, cases, windows):
     res = []
     for (case, _), win in zip(cases, windows):
@@ -83,17 +70,24 @@ def alphas(out, cases, windows):
     return res
 
 
+# Error bars: one standard error (jackknife over batches of cycles with an AR(1) factor,
+# docs/output.md).
 def rows_for(out):
     """(statement, our value) for every row, from the results in `out`, and a column title."""
     d = C.load(out, "ref")
     z, dz = d["z"], d["dz"]
+    # z_s: common.steady_height (phase-to-phase spread of nu and T below 10% or below what noise
+    # gives in 999 slabs of 1000, from the errors of the phases' deviations from their average,
+    # over the uniform phases; common.noise_spread).
     zs, top = C.steady_height(d)
     nu, nue = C.time_avg(d, "nu")
+    # Shares: sums of the time-averaged nu over slabs above a height / over all slabs.
     share = lambda h: C.share_above(d, h)  # noqa: E731
     steady = C.zrange(d, zs, top)
     tz, tze = C.time_avg(d, "Tz")
     tx, txe = C.time_avg(d, "Tx")
     ok = steady & np.isfinite(tz) & np.isfinite(tx)
+    # T_z > T_x: share of steady slabs where the time averages differ by more than 2 s.e.
     above = np.mean((tz[ok] - tx[ok]) > 2 * np.hypot(tze[ok], txe[ok]))
     nc = d["ncoll"]
     # lowest height from which N_coll < 1 in every slab up to the top of the steady range
@@ -101,7 +95,11 @@ def rows_for(out):
     while k > 0 and nc[k - 1] < 1:
         k -= 1
     lowest_nc = z[k] - 0.5 * dz
+    # gamma3: mean over the uniform phases and the slabs of the steady range, with the jackknife
+    # error of that mean (common.window_mean; gamma4 at a height likewise for its slab).
     g3m, g3s = C.window_mean(d, "gamma3", zs, top)
+    # lambda = sqrt(pi)/(12 sqrt(2) nu_avg) (the paper's formula), l_nu from 10-sigma exponential
+    # pieces (plot_mfpKn.py), Kn = lambda/l_nu.
     sel = C.zrange(d, 40, 100)
     lam = np.sqrt(np.pi) / (12 * np.sqrt(2) * nu[sel])
     pieces = [piece_fit(z[C.zrange(d, a, a + 10)], nu[C.zrange(d, a, a + 10)], nue[C.zrange(d, a, a + 10)])
@@ -111,7 +109,7 @@ def rows_for(out):
           if np.isfinite(p[0]) and p[0] > 0]
     kn = np.concatenate(kn) if kn else np.array([np.nan])
     g4_at = {h: C.window_mean(d, "gamma4", h, h + dz) for h in (40, 60, 80, 100)}  # the slab [h, h + dz)
-    g4inv = gamma4_invariant_from(d, top)
+    g4inv = gamma4_invariant_from(d, top)  # as z_s, for gamma4 (10 consecutive slabs)
     # T_x levelling off: slopes of the time-averaged T_x over 60-100 and 120-160 sigma
     slopes = []
     for a, b in ((60, 100), (120, 160)):

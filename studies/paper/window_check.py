@@ -1,12 +1,9 @@
 #!/usr/bin/python3
-"""Are the errors of window averages right? Given results of one scene with different seeds
-(scene.seed), compares the seed-to-seed scatter of window means (common.window_mean: phases and
-slabs averaged, the jackknife of the average with its AR(1) factor) with the rms of the single-run
-errors; 1 is right, each ratio has a relative error of about 1/sqrt(2 (n - 1)) for n seeds. The
-slabs' own errors combined as independent are shown beside it.
+"""Are the errors of window averages right? Compares the seed-to-seed scatter of window means
+(common.window_mean) of one scene's seeds with the rms of the single-run errors (1 is right) and
+prints a markdown table (the calibration of docs/validation.md §3.2).
 Usage: window_check.py DIR   (every DIR/*.h5 a seed of the same scene, at least 3), e.g. after
-  for s in $(seq 16); do build/shaker run scenes/default.toml -o DIR/s$s.h5 --set scene.seed=$s; done
-Prints a markdown table (the calibration of docs/validation.md §3.2)."""
+  for s in $(seq 16); do build/shaker run scenes/default.toml -o DIR/s$s.h5 --set scene.seed=$s; done"""
 import glob
 import os
 import sys
@@ -16,6 +13,9 @@ import numpy as np  # noqa: E402
 
 import common as C  # noqa: E402
 
+# Window means average phases and slabs and take the jackknife of the average with its AR(1)
+# factor; each ratio has a relative error of about 1/sqrt(2 (n - 1)) for n seeds. The slabs' own
+# errors combined as independent are shown beside it.
 WINDOWS = [("gamma3", 35, 55), ("gamma3", 35, 100), ("gamma4", 35, 55), ("gamma4", 55, 75), ("nu", 10, 20),
            ("nu", 40, 50), ("T", 10, 20), ("T", 40, 50), ("Tz", 60, 80),
            ("gamma4", 40, 41), ("gamma4", 60, 61), ("nu", 40, 41)]  # single slabs, phases averaged

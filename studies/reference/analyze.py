@@ -1,21 +1,7 @@
 #!/usr/bin/python3
 """Checks the paper's section III statements on a reference-case result, one by one, and plots
-the profiles. Usage: analyze.py RESULT.h5 OUTDIR  -> OUTDIR/reference_profiles.png, OUTDIR/statements.md
-
-Definitions (the paper gives none for some of them; ours are stated here and in the table):
-- steady region: the lowest height z_s above which, in every bin up to the top of the measured
-  range (the last bin above the density peak from which on T is measured to 25% at every phase), the phase-to-phase spread (max - min over the sampled phases)
-  of nu and of T is below 10% of its phase mean, or below what noise gives in 999 bins of 1000
-  (noise_spread: from the errors of the phases' deviations from their average, /profiles/*_dev_err);
-- share above z_s: sum of time-averaged nu above z_s over the sum over all bins;
-- T_z > T_x: fraction of steady-region bins where the phase-averaged T_z exceeds T_x by more
-  than 2 standard errors;
-- N_coll: grain-grain collisions per grain per cycle, maximum over the steady region;
-- gamma3, gamma4: averages over the steady-region bins and the sampled phases, with the
-  jackknife error of that average (window_mean: batch by batch on /profiles/jackknife, so bins
-  that share grains and the phases of one cycle are not counted as independent); for gamma3 also
-  the inverse-variance mean with bins and phases taken as independent, and chi^2/dof of gamma3
-  against its per-bin errors.
+the profiles; our definitions where the paper gives none are in the comments.
+Usage: analyze.py RESULT.h5 OUTDIR  -> OUTDIR/reference_profiles.png, OUTDIR/statements.md
 """
 import os
 import sys
@@ -41,6 +27,11 @@ def load(path):
     return d
 
 
+# Steady region: the lowest height z_s above which, in every bin up to the top of the measured
+# range (the last bin above the density peak from which on T is measured to 25% at every phase),
+# the phase-to-phase spread (max - min over the sampled phases) of nu and of T is below 10% of its
+# phase mean, or below what noise gives in 999 bins of 1000 (noise_spread: from the errors of the
+# phases' deviations from their average, /profiles/*_dev_err).
 def steady_height(d, spread_limit=0.10):
     z, nu, T = d["z"], d["nu"], d["T"]
     # The top of the analysed range: the highest bin below which T is measured to 25% (one s.e.)
@@ -83,13 +74,16 @@ def main(argv):
     zs = z[ks] - 0.5 * (z[1] - z[0])
     zs5 = z[ks5] - 0.5 * (z[1] - z[0])
     nu_m = np.nanmean(d["nu"], axis=0)
+    # share above z_s: sum of time-averaged nu above z_s over the sum over all bins
     share = np.nansum(nu_m[ks:]) / np.nansum(nu_m)
     sl = slice(ks, top + 1)
     tx, tz = np.nanmean(d["Tx"], axis=0), np.nanmean(d["Tz"], axis=0)
     txe = np.sqrt(np.nanmean(d["Tx_err"] ** 2, axis=0) / d["Tx"].shape[0])
     tze = np.sqrt(np.nanmean(d["Tz_err"] ** 2, axis=0) / d["Tz"].shape[0])
+    # T_z > T_x: fraction of steady-region bins where the phase-averaged T_z exceeds T_x by more
+    # than 2 standard errors
     tz_gt = np.mean((tz[sl] - tx[sl]) > 2 * np.hypot(txe[sl], tze[sl]))
-    ncoll_max = np.nanmax(d["ncoll"][sl])
+    ncoll_max = np.nanmax(d["ncoll"][sl])  # N_coll: max over the steady region
     nc = d["ncoll"]
     above1 = np.where(np.isfinite(nc[: top + 1]) & (nc[: top + 1] >= 1))[0]
     z_nc1 = z[above1.max() + 1] - 0.5 * (z[1] - z[0]) if len(above1) else z[0]
@@ -97,6 +91,10 @@ def main(argv):
     ncoll_35 = np.nanmax(nc[k35: top + 1])
     g4 = np.nanmean(d["gamma4"], axis=0)[sl]  # for the bins' spread
     fin4 = np.isfinite(g4) & np.isfinite(np.nanmean(d["gamma4_err"][:, sl] ** 2, axis=0))
+    # gamma3, gamma4: averages over the steady-region bins and the sampled phases, with the
+    # jackknife error of that average (window_mean: batch by batch on /profiles/jackknife, so bins
+    # that share grains and the phases of one cycle are not counted as independent); for gamma3
+    # also the inverse-variance mean with bins and phases taken as independent, and chi^2/dof.
     # gamma3 per bin and phase against its own error bar: chi^2/dof near 1 means consistent with 0.
     g3all, g3eall = d["gamma3"][:, sl], d["gamma3_err"][:, sl]
     fin = np.isfinite(g3all) & np.isfinite(g3eall) & (g3eall > 0)

@@ -3,14 +3,6 @@
 35 sigma, nu and the mean free path at 40 sigma, the ratio of rotational to translational kinetic
 energy, and gamma4 at 40 and 60 sigma, beside the paper's numbers for mu = 0.5.
 Usage: friction_scan.py OUTDIR -> OUTDIR/friction_scan.md, OUTDIR/friction_scan.png
-
-Definitions (error bars: one standard error of the mean over the independent replicas, seeds
-1-3, of each mu: their scatter, which includes every correlation within a run):
-- share above 35 sigma: sum of the phase-averaged nu over slabs z > 35 sigma / the sum over all
-  slabs;
-- nu(40), gamma4(40), gamma4(60): phase averages in the slab centred at 40.5 (60.5) sigma;
-- lambda = sqrt(pi) / (12 sqrt(2) nu) (the paper's formula), from the mean nu(40);
-- E_rot / E_tr: mean of the /energy series over its second half (the sampled cycles).
 """
 import glob
 import os
@@ -26,6 +18,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import shaker_output  # noqa: E402
 
 
+# One replica: the share above 35 sigma (sum of the phase-averaged nu over slabs z > 35 sigma / the
+# sum over all slabs); nu(40), gamma4(40), gamma4(60): phase averages in the slab centred at 40.5
+# (60.5) sigma; E_rot / E_tr: mean of the /energy series over its second half (the sampled cycles).
 def row(path):
     import tomllib
     f = shaker_output.load(path)
@@ -43,6 +38,9 @@ def row(path):
 
 def combine(rs):
     """Mean and standard error over replicas of every quantity."""
+    # The error bars are the replicas' scatter (seeds 1-3 of each mu), which includes every
+    # correlation within a run; lambda = sqrt(pi) / (12 sqrt(2) nu) (the paper's formula), from
+    # the mean nu(40).
     out = {"mu": rs[0]["mu"], "n": len(rs)}
     for k in ("share", "nu40", "rot", "g40", "g60"):
         v = np.array([r[k] for r in rs])

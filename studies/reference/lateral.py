@@ -1,34 +1,8 @@
 #!/usr/bin/python3
-"""Is the vibrated bed laterally uniform, or does a mean flow / standing structure develop?
-Reads the lateral map of a vibrated_bed result (/lateral, docs/output.md) and prints, per height
-band, the column density contrast and the spread of the column-mean v_z against their noise, and
-plots the count map and the mean-v_z map of two bands.
-
+"""Is the vibrated bed laterally uniform, or does a mean flow / standing structure develop? Prints,
+per height band of the lateral map (/lateral, docs/output.md), the column density contrast and the
+spread of the column-mean v_z and v_x against their noise, and plots two bands' maps.
 Usage: lateral.py RESULT.h5 OUTDIR [--bands I J] [--compare OTHER.h5]  -> OUTDIR/lateral_maps.png
-(bands I, J; default the lowest band and the third, or the last if fewer). With --compare, the
-correlation over the columns of each band between the count maps of the two results (e.g. the same
-scene sampled over two later, disjoint windows: --set run.transient_cycles=70): a map that persists
-from one window to the next is a standing structure or a mean flow, not a fluctuation.
-
-Definitions (nb bands, nc x nc columns, np sampled phases, S sampled cycles):
-- column count N[b, iy, ix]: grains of band b in the column, summed over the S cycles and np phases;
-- density contrast: std / mean of N over the columns of a band, against the Poisson expectation
-  1 / sqrt(mean N) of independent snapshots of a uniform gas. The ratio contrast / Poisson is
-  sqrt(var / mean) of N. Snapshots of one run are not independent (a grain needs many cycles to
-  cross a column), so even a uniform bed can exceed 1 by up to sqrt(np S x var/mean of one
-  snapshot); a time-averaged map that keeps its contrast (and persists, --compare) is a standing
-  structure or a mean flow. "phase var/mean" is var/mean of the cycle-summed map of one phase,
-  averaged over the phases;
-- column-mean v_z: per phase p, u = vz_sum / counts minus the band mean at that phase (the whole
-  bed breathes with the plate); its noise per column sqrt(T_z / count), with T_z the band's
-  nu-weighted mean of /profiles/Tz at that phase (grains one cycle apart taken as independent).
-  chi2_vz = mean over phases and columns of (u / noise)^2: about 1 without lateral velocity
-  structure. The time-averaged map U (phases pooled, count-weighted) is compared by its spread
-  (std over columns) with its rms noise;
-- corr(N, U): correlation over the columns of the band between the density contrast and U; a
-  convection roll lifts grains where they are dense or dilute, so |corr| well above
-  1 / sqrt(nc^2) is a sign of a mean flow rather than noise.
-The same statistics are printed for v_x (noise from /profiles/Tx).
 """
 import os
 import sys
@@ -74,6 +48,12 @@ def band_temperature(d, key, lo, hi):
         return (w * t).sum(axis=1) / w.sum(axis=1)
 
 
+# Column-mean v: per phase p, u = vsum / counts minus the band mean at that phase (the whole bed
+# breathes with the plate); its noise per column sqrt(T / count), with T the band's nu-weighted mean
+# temperature of that component at that phase (grains one cycle apart taken as independent).
+# chi2 = mean over phases and columns of (u / noise)^2: about 1 without lateral velocity structure.
+# The time-averaged map U (phases pooled, count-weighted) is compared by its spread (std over
+# columns) with its rms noise.
 def velocity_stats(counts, vsum, T):
     """counts, vsum: [np, nc, nc] of one band; T: [np] band temperature of that component."""
     n = counts
@@ -107,6 +87,13 @@ def main(argv):
     print("band (sigma)   grains/snap  mean N/col  contrast  Poisson  ratio  phase var/mean   "
           "chi2_vz  spread U_z  noise U_z  corr(N,U_z)   chi2_vx  spread U_x  noise U_x")
     rows = []
+    # nb bands, nc x nc columns, np sampled phases, S sampled cycles. Column count N[b, iy, ix]:
+    # grains of band b in the column, summed over the S cycles and np phases. Density contrast: std /
+    # mean of N over the columns of a band, against the Poisson expectation 1 / sqrt(mean N) of
+    # independent snapshots of a uniform gas; the ratio contrast / Poisson is sqrt(var / mean) of N.
+    # Snapshots of one run are not independent (a grain needs many cycles to cross a column), so
+    # even a uniform bed can exceed 1 by up to sqrt(np S x var/mean of one snapshot); a time-averaged
+    # map that keeps its contrast (and persists, --compare) is a standing structure or a mean flow.
     for b in range(nb):
         cb = C[:, b]                     # [np, nc, nc]
         N = cb.sum(axis=0)               # time- and phase-summed map
@@ -119,6 +106,8 @@ def main(argv):
         Tx = band_temperature(d, "Tx", edges[b], edges[b + 1])
         vz = velocity_stats(cb, d["vz_sum"][:, b], Tz)
         vx = velocity_stats(cb, d["vx_sum"][:, b], Tx)
+        # corr(N, U_z): a convection roll lifts grains where they are dense or dilute, so |corr| well
+        # above 1 / sqrt(nc^2) is a sign of a mean flow rather than noise.
         ok = np.isfinite(vz["U"])
         corr = float(np.corrcoef(N[ok].ravel(), vz["U"][ok].ravel())[0, 1]) if ok.sum() > 2 and N.std() > 0 else np.nan
         per_snap = C[:, b].sum() / (npha * S) if S else np.nan
@@ -128,6 +117,10 @@ def main(argv):
               f"{corr:+11.2f}   {vx['chi2']:7.2f}  {vx['spread']:10.3f}  {vx['noise']:9.3f}")
     print(f"(independent-noise scale of corr: 1/sqrt(nc^2) = {1 / nc:.2f}; uniform bed: ratio up to "
           f"sqrt({npha} x {S} x var/mean of one snapshot) for fully correlated snapshots, chi2 about 1)")
+    # --compare: the correlation over the columns of each band between the count maps of the two
+    # results (e.g. the same scene sampled over two later, disjoint windows:
+    # --set run.transient_cycles=70): a map that persists from one window to the next is a
+    # standing structure or a mean flow, not a fluctuation.
     if "--compare" in argv:
         other = argv[argv.index("--compare") + 1]
         C2 = load(other)["counts"]
@@ -140,7 +133,7 @@ def main(argv):
             r = np.corrcoef(N1, N2)[0, 1] if N1.std() > 0 and N2.std() > 0 else np.nan
             print(f"[{edges[b]:5.4g}, {edges[b + 1]:5.4g})  corr {r:+.2f}   contrast {N2.std() / N2.mean():.4f}")
 
-    pick = [0, min(2, nb - 1)]
+    pick = [0, min(2, nb - 1)]  # the lowest band and the third (or the last if fewer); --bands I J
     if "--bands" in argv:
         i = argv.index("--bands")
         pick = [int(argv[i + 1]), int(argv[i + 2])]

@@ -1,21 +1,8 @@
 #!/usr/bin/python3
-"""How much of the measured kurtosis gamma4 of c_x is lateral structure? The pooled c_x of a
-slab mixes columns of different horizontal temperature T_i (and mean flow U_i); a mixture of
-Gaussians has gamma4 > 0 even where every column is Maxwellian. This script computes that mixture
-kurtosis from the lateral map (/lateral, with vy_sum and vh2_sum) and sets it beside the measured
-gamma4 of the same heights.
+"""How much of the measured kurtosis gamma4 of c_x is lateral structure? Computes the kurtosis of
+the mixture of the columns' Gaussians (horizontal temperature T_i, mean flow U_i) from the lateral
+map (/lateral, with vy_sum and vh2_sum) and sets it beside the measured gamma4 of the same heights.
 Usage: lateral_kurtosis.py RESULT.h5 [RESULT.h5 ...]  (prints a markdown table per file)
-
-Per band and phase, columns i with n_i grains (summed over the sampled cycles):
-  U_i = (sum v_x, sum v_y) / n_i,  T_i = (sum (v_x^2 + v_y^2) / n_i - |U_i|^2) / 2;
-the x and y components of column i are taken as Gaussians N(U_i, T_i), pooled with weights n_i
-around the band's mean; gamma4_mix = M4 / M2^2 - 3 of that mixture (exact for Gaussian columns).
-Noise: T_i from n_i correlated samples scatters by var(T_i) = g (2 + gamma4) T_i^2 / (2 n_i),
-which adds about 3 <var(T_i)> / T^2 to gamma4_mix; g is the correlation factor of the band
-(batch-means error of T_x over its naive error, from /profiles) and gamma4 the measured one. The
-table gives gamma4_mix with that bias subtracted ("corrected") and the bias itself. Measured
-gamma4: the count-weighted mean of /profiles/gamma4 over the band's slabs. All values are averages
-over the sampled phases. Bands whose columns hold fewer than 50 grains on average are skipped.
 """
 import os
 import sys
@@ -35,6 +22,19 @@ def load(path):
     return d
 
 
+# The pooled c_x of a slab mixes columns of different T_i and U_i; a mixture of Gaussians has
+# gamma4 > 0 even where every column is Maxwellian. Per band and phase, columns i with n_i grains
+# (summed over the sampled cycles):
+#   U_i = (sum v_x, sum v_y) / n_i,  T_i = (sum (v_x^2 + v_y^2) / n_i - |U_i|^2) / 2;
+# the x and y components of column i are taken as Gaussians N(U_i, T_i), pooled with weights n_i
+# around the band's mean; gamma4_mix = M4 / M2^2 - 3 of that mixture (exact for Gaussian columns).
+# Noise: T_i from n_i correlated samples scatters by var(T_i) = g (2 + gamma4) T_i^2 / (2 n_i),
+# which adds about 3 <var(T_i)> / T^2 to gamma4_mix; g is the correlation factor of the band
+# (batch-means error of T_x over its naive error, from /profiles) and gamma4 the measured one. The
+# table gives gamma4_mix with that bias subtracted ("corrected") and the bias itself. Measured
+# gamma4: the count-weighted mean of /profiles/gamma4 over the band's slabs. All values are
+# averages over the sampled phases. Bands whose columns hold fewer than 50 grains on average are
+# skipped.
 def band_rows(d):
     edges = d["band_edges"]
     z = d["z"]

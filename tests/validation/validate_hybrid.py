@@ -1,17 +1,7 @@
-"""Validation: the hybrid against the pure-MD reference (ctest -L validation, about 2 minutes).
-
-The default scene (the paper's reference case, Moon, Swift & Swinney, Phys. Rev. E 69, 031301
-(2004), doi:10.1103/PhysRevE.69.031301, on a 50 sigma bottom) is run in mode md and in mode
-hybrid with the default band (35-45 sigma), seeds 1..6 each, 40 sampled cycles. Each run gives
-one number per quantity and region: the phase- and height-averaged nu, T and T_z/T_x below the
-band (5 <= z < 35), in it (35 <= z < 45) and above it (45 <= z < 100). The six runs of a mode
-give a mean and a seed-to-seed standard error (which includes every correlation between heights
-and cycles); Welch's t compares the two modes. Asserted: |t| < 4 for all nine comparisons (each
-has a false-alarm probability of about 0.3% with ~10 degrees of freedom, about 3% for the
-nine together). Measured (2026-12-14): worst |t| = 1.88 with the default 10 sigma cross-collision
-cells (2.2 with whole layers); the standard errors are 0.2-0.8% below
-the band and 1.3-4% in and above it. The first version of the band, without MD-DSMC collisions,
-put T_z/T_x in the band 10% high (t ~ 7 at the 1.3% error here), which this test rejects.
+"""Validation: the hybrid against the pure-MD reference (ctest -L validation). The default scene
+(the paper's reference case, Moon, Swift & Swinney, Phys. Rev. E 69, 031301 (2004),
+doi:10.1103/PhysRevE.69.031301, on a 50 sigma bottom) in mode md and in mode hybrid (default band,
+35-45 sigma), seeds 1..6 each: Welch's t on region-averaged nu, T and T_z/T_x, asserted |t| < 4.
 """
 import os
 import subprocess
@@ -24,6 +14,12 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "studies"))
 import shaker_output  # noqa: E402
 
+# Each run (the default scene's 40 sampled cycles) gives one number per quantity and region: the
+# phase- and height-averaged nu, T and T_z/T_x below the band (5 <= z < 35), in it (35 <= z < 45)
+# and above it (45 <= z < 100). The six runs of a mode give a mean and a seed-to-seed standard
+# error (which includes every correlation between heights and cycles); Welch's t compares the two
+# modes. |t| < 4 for all nine comparisons: each has a false-alarm probability of about 0.3% with
+# ~10 degrees of freedom, about 3% for the nine together.
 SEEDS = range(1, 7)
 REGIONS = {"below": (5.0, 35.0), "band": (35.0, 45.0), "above": (45.0, 100.0)}
 
