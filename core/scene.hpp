@@ -127,12 +127,18 @@ struct DsmcSection {
 // above, grains handed over across it. Heights are of grain centres above the plate's mean
 // position.
 struct HybridSection {
-  double band_bottom = 35.0;       // sigma: a DSMC grain below this is handed to the MD
-  double band_top = 45.0;          // sigma: an MD grain above this is handed to the DSMC
+  enum class Band { automatic, manual };
+  Band band = Band::automatic;     // auto: placed after a pure-MD pilot (docs/hybrid.md §4)
+  double band_ncoll = 0.25;        // auto: collisions per grain per cycle the band must fall below
+  double band_width = 10.0;        // auto: sigma, band_top - band_bottom
+  std::int64_t pilot_cycles = 10;  // auto: cycles of pure MD before the band is placed
+  double band_bottom = 35.0;       // manual, sigma: a DSMC grain below this is handed to the MD
+  double band_top = 45.0;          // manual, sigma: an MD grain above this is handed to the DSMC
   double exchange_interval = 0.1;  // plate periods between handovers
   double cross_cell_width = 10.0;  // sigma: lateral side of the band's cross-collision cells (0 = whole layers)
 };
 
+const char* to_string(HybridSection::Band v);
 const char* to_string(DsmcSection::Collision v);
 const char* to_string(DsmcSection::EnskogDensity v);
 

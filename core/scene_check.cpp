@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <numbers>
 #include <sstream>
+#include <tuple>
 
 #include "core/errors.hpp"
 #include "core/units.hpp"
@@ -93,18 +94,39 @@ void check_hybrid(const Scene& s, Diagnostics& d) {
                                    to_string(s.scene.geometry) + "\" with mode \"hybrid\", allowed \"vibrated_bed\")");
     return;
   }
-  if (!(b.band_top > b.band_bottom)) {
-    d.add(f, "hybrid.band_top", "must lie above hybrid.band_bottom (given " + fmt(b.band_top) + " with band_bottom " +
-                                    fmt(b.band_bottom) + ", allowed band_bottom < value)");
-  }
-  // Grains handed down must land clear of the plate, whose top reaches the amplitude.
-  if (b.band_bottom < s.plate.amplitude + 1.0) {
-    d.add(f, "hybrid.band_bottom", "too close to the plate (given " + fmt(b.band_bottom) + " with plate.amplitude " +
-                                       fmt(s.plate.amplitude) + ", allowed value >= amplitude + 1)");
-  }
-  if (b.band_top > s.box.height - 1.0) {
-    d.add(f, "hybrid.band_top", "at or above the lid (given " + fmt(b.band_top) + " with box.height " +
-                                    fmt(s.box.height) + ", allowed value <= height - 1)");
+  if (b.band == HybridSection::Band::automatic) {
+    // The hand-placed band's keys would be ignored: say so rather than run another band.
+    const HybridSection defaults;
+    for (const auto& [key, given, def] : {std::tuple{"hybrid.band_bottom", b.band_bottom, defaults.band_bottom},
+                                          std::tuple{"hybrid.band_top", b.band_top, defaults.band_top}}) {
+      if (given != def)
+        d.add(f, key, "used only with hybrid.band = \"manual\" (given " + fmt(given) +
+                          " with band \"auto\", allowed: set hybrid.band = \"manual\" to place the band by hand)");
+    }
+    if (b.pilot_cycles > s.run.transient_cycles) {
+      d.add(f, "hybrid.pilot_cycles", "longer than the transient (given " + std::to_string(b.pilot_cycles) +
+                                          " with run.transient_cycles " + std::to_string(s.run.transient_cycles) +
+                                          ", allowed value <= transient_cycles: the sampled cycles run the hybrid)");
+    }
+    if (s.plate.amplitude + 1.0 + b.band_width > s.box.height - 1.0) {
+      d.add(f, "hybrid.band_width", "no room for the band between the plate and the lid (given " + fmt(b.band_width) +
+                                        " with plate.amplitude " + fmt(s.plate.amplitude) + " and box.height " +
+                                        fmt(s.box.height) + ", allowed value <= height - amplitude - 2)");
+    }
+  } else {
+    if (!(b.band_top > b.band_bottom)) {
+      d.add(f, "hybrid.band_top", "must lie above hybrid.band_bottom (given " + fmt(b.band_top) + " with band_bottom " +
+                                      fmt(b.band_bottom) + ", allowed band_bottom < value)");
+    }
+    // Grains handed down must land clear of the plate, whose top reaches the amplitude.
+    if (b.band_bottom < s.plate.amplitude + 1.0) {
+      d.add(f, "hybrid.band_bottom", "too close to the plate (given " + fmt(b.band_bottom) + " with plate.amplitude " +
+                                         fmt(s.plate.amplitude) + ", allowed value >= amplitude + 1)");
+    }
+    if (b.band_top > s.box.height - 1.0) {
+      d.add(f, "hybrid.band_top", "at or above the lid (given " + fmt(b.band_top) + " with box.height " +
+                                      fmt(s.box.height) + ", allowed value <= height - 1)");
+    }
   }
   if (s.grains.restitution == 0.0) {
     d.add(f, "grains.restitution",
@@ -266,6 +288,12 @@ std::string check_report(const Scene& s) {
     o << "# layer depth at rest = " << fmt(df.layer_depth, 4) << " sigma (at nu = 0.64)\n";
     o << "# expected cost: " << fmt(df.grain_cycles, 4) << " grain-cycles (" << fmt(df.cycles) << " cycles x "
       << s.grains.count << " grains)\n";
+    if (s.scene.mode == Mode::hybrid && s.hybrid.band == HybridSection::Band::automatic) {
+      o << "# hybrid band: auto, placed after a pilot of " << s.hybrid.pilot_cycles << " cycles of pure MD ("
+        << fmt(static_cast<double>(s.hybrid.pilot_cycles) * static_cast<double>(s.grains.count), 4)
+        << " grain-cycles of the cost above, in the transient) where the collisions per grain per cycle fall below "
+        << fmt(s.hybrid.band_ncoll) << "\n";
+    }
   } else {
     o << "# volume fraction = " << fmt(df.volume_fraction, 4) << "\n";
     o << "# expected cost: about " << fmt(static_cast<double>(s.grains.count) * s.run.duration / 2.0, 4)

@@ -61,8 +61,10 @@ vibrated_bed takes no `run.duration` and needs `run.block_cycles` ≤ `run.sampl
 `sampling.phases` and `sampling.lateral_bands` strictly increasing, at least 2 band edges;
 `sampling.lateral_column_width` ≤ `box.width`. `grains.restitution` = 0 is refused in md and hybrid
 modes. In dsmc and hybrid modes: `dsmc.weight` = 1, `dsmc.cell_height` at most the box's height
-(bed) or side (cube), `dsmc.cell_width` ≤ `box.width`. In hybrid mode: geometry vibrated_bed;
-`plate.amplitude` + 1 ≤ `band_bottom` < `band_top` ≤ `box.height` − 1. In hydro mode: geometry
+(bed) or side (cube), `dsmc.cell_width` ≤ `box.width`. In hybrid mode: geometry vibrated_bed; with
+`band = "manual"`, `plate.amplitude` + 1 ≤ `band_bottom` < `band_top` ≤ `box.height` − 1; with
+`band = "auto"`, `band_bottom` and `band_top` left at their defaults, `pilot_cycles` ≤
+`run.transient_cycles` and `plate.amplitude` + 2 + `band_width` ≤ `box.height`. In hydro mode: geometry
 vibrated_bed; `z_bottom` < `box.height`, `z_bottom` < `z_top` ≤ `box.height`; either an existing
 `boundary_file` (and `boundary_temperature` = `mass_above` = 0) or both values > 0, with
 `mass_above` at most `grains.count / box.width²` and at most what fits between z_bottom and z_top at

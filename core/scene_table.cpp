@@ -39,6 +39,8 @@ const Options<H::Continuation> kHydroContinuation = {{"auto", H::Continuation::a
                                                      {"mass", H::Continuation::mass}};
 const Options<H::Fallback> kHydroFallback = {{"pseudo_transient", H::Fallback::pseudo_transient},
                                              {"none", H::Fallback::none}};
+const Options<HybridSection::Band> kHybridBand = {{"auto", HybridSection::Band::automatic},
+                                                  {"manual", HybridSection::Band::manual}};
 const Options<D::Collision> kDsmcCollision = {{"boltzmann", D::Collision::boltzmann},
                                               {"enskog", D::Collision::enskog}};
 const Options<D::EnskogDensity> kDsmcEnskogDensity = {{"layer", D::EnskogDensity::layer},
@@ -317,13 +319,27 @@ std::vector<Setting> make_rows() {
            "collision counts by the weight");
 
   SectionRows<HybridSection> hybrid(rows, "hybrid", &Scene::hybrid);
+  hybrid.choice("band", &B::band, kHybridBand, B::Band::automatic)
+      .doc("where the band goes: \"auto\" places it after a pure-MD pilot where the collisions per grain per "
+           "cycle fall below `band_ncoll` (docs/hybrid.md §4); \"manual\" at `band_bottom` … `band_top`");
+  hybrid.number("band_ncoll", &B::band_ncoll, 0.25).range(0.0, 1e3, open).unit("collisions per grain per cycle")
+      .allowed("0 < value <= 1000 (collisions per grain per cycle)")
+      .doc("auto band: the band's own collision rate and that of every band above it must be below this");
+  hybrid.number("band_width", &B::band_width, 10.0).range(0.0, 1e7, open).unit("σ")
+      .allowed("value > 0 (sigma)").doc("auto band: `band_top` − `band_bottom`");
+  hybrid.integer<std::int64_t>("pilot_cycles", &B::pilot_cycles, 10).range(std::int64_t{1}, std::int64_t{100'000'000})
+      .default_from([](const Scene& s) { return SettingValue(std::clamp<std::int64_t>(s.run.transient_cycles, 1, 10)); },
+                    "10, or `run.transient_cycles` when shorter")
+      .doc("auto band: cycles of pure MD before the band is placed, counted in `run.transient_cycles`; "
+           "collisions are counted over the last half");
   hybrid.number("band_bottom", &B::band_bottom, 35.0).range(0.0, 1e7, open).unit("σ")
       .allowed("value > 0 (sigma above the plate's mean position)")
-      .doc("a DSMC grain below this height is handed to the MD (at the next exchange); at least "
+      .doc("manual band: a DSMC grain below this height is handed to the MD (at the next exchange); at least "
            "`plate.amplitude` + 1, below `band_top`");
   hybrid.number("band_top", &B::band_top, 45.0).range(0.0, 1e7, open).unit("σ")
       .allowed("value > 0 (sigma above the plate's mean position)")
-      .doc("an MD grain above this height is handed to the DSMC (at the next exchange); at most `box.height` − 1");
+      .doc("manual band: an MD grain above this height is handed to the DSMC (at the next exchange); at most "
+           "`box.height` − 1");
   hybrid.number("exchange_interval", &B::exchange_interval, 0.1).range(0.0, 1e3, open).unit("plate periods")
       .allowed("value > 0 (plate periods)").doc("time between exchanges (handovers happen at multiples of it)");
   hybrid.number("cross_cell_width", &B::cross_cell_width, 10.0).range(0.0, 1e7).unit("σ")
@@ -358,6 +374,7 @@ const char* to_string(HydroSection::Theory v) { return name_of(kHydroTheories, v
 const char* to_string(HydroSection::RestitutionModel v) { return name_of(kHydroRestitution, v); }
 const char* to_string(HydroSection::Continuation v) { return name_of(kHydroContinuation, v); }
 const char* to_string(HydroSection::Fallback v) { return name_of(kHydroFallback, v); }
+const char* to_string(HybridSection::Band v) { return name_of(kHybridBand, v); }
 const char* to_string(DsmcSection::Collision v) { return name_of(kDsmcCollision, v); }
 const char* to_string(DsmcSection::EnskogDensity v) { return name_of(kDsmcEnskogDensity, v); }
 

@@ -165,6 +165,15 @@ void write_checkpoint(const std::string& path, const std::string& scene_toml, co
   w.write("/state/band_rng", std::vector<std::uint64_t>(st.rng.begin(), st.rng.end()));
   w.attribute("/checkpoint", "band_dissipated", st.band_dissipated);
   w.attribute("/checkpoint", "next_exchange", st.next_exchange);
+  w.write("/state/band_edges", std::vector<double>{st.band_bottom, st.band_top});
+  const hybrid::PilotRecord& pl = st.pilot;
+  w.write("/state/pilot", std::vector<std::uint64_t>{pl.done, pl.found, static_cast<std::uint64_t>(pl.snapshots),
+                                                    pl.md_events});
+  if (!pl.collisions.empty()) {
+    std::vector<double> counts = pl.collisions;
+    counts.insert(counts.end(), pl.occupancy.begin(), pl.occupancy.end());
+    w.write("/state/pilot_counts", counts, {2, pl.collisions.size()});
+  }
   write_record(w, sampler_raw, rec);
   w.commit();
 }
@@ -214,6 +223,24 @@ Checkpoint read_checkpoint(const std::string& path) {
     if (rng.size() != 4) throw InputError(path, "state", "checkpoint state is inconsistent");
     for (std::size_t i = 0; i < 4; ++i) st.rng[i] = rng[i];
     st.band_dissipated = r.attribute_double("/checkpoint", "band_dissipated");
+    if (r.has("/state/band_edges")) {  // (older checkpoints: the scene's manual band)
+      const auto edges = r.read_doubles("/state/band_edges");
+      const auto pl = r.read_u64("/state/pilot");
+      if (edges.size() != 2 || pl.size() != 4) throw InputError(path, "state", "checkpoint state is inconsistent");
+      st.band_bottom = edges[0];
+      st.band_top = edges[1];
+      st.pilot.done = pl[0] != 0;
+      st.pilot.found = pl[1] != 0;
+      st.pilot.snapshots = static_cast<std::int64_t>(pl[2]);
+      st.pilot.md_events = pl[3];
+      if (r.has("/state/pilot_counts")) {
+        std::vector<std::size_t> dims;
+        const auto counts = r.read_doubles("/state/pilot_counts", &dims);
+        if (dims.size() != 2 || dims[0] != 2) throw InputError(path, "state", "checkpoint state is inconsistent");
+        st.pilot.collisions.assign(counts.begin(), counts.begin() + static_cast<std::ptrdiff_t>(dims[1]));
+        st.pilot.occupancy.assign(counts.begin() + static_cast<std::ptrdiff_t>(dims[1]), counts.end());
+      }
+    }
   } else {
     throw InputError(path, "solver", "unknown solver in checkpoint (given \"" + cp.solver +
                                          "\", allowed \"md\", \"dsmc\" or \"hybrid\")");

@@ -23,8 +23,15 @@ static_assert(ParticleSolver<Simulation>);
 namespace {
 
 void validate(const HybridParams& p) {
-  if (!(p.band_top > p.band_bottom) || !std::isfinite(p.band_top) || !std::isfinite(p.band_bottom))
+  const AutoBand& a = p.auto_band;
+  if (a.enabled) {
+    if (!(a.width > 0.0) || !(a.slab > 0.0) || !(a.period > 0.0) || !(a.threshold > 0.0) ||
+        !(a.lowest + a.width <= a.highest) || !std::isfinite(a.highest) || !(a.measure_from < a.pilot_end) ||
+        !std::isfinite(a.pilot_end))
+      throw std::invalid_argument("hybrid: the automatic band's parameters are inconsistent");
+  } else if (!(p.band_top > p.band_bottom) || !std::isfinite(p.band_top) || !std::isfinite(p.band_bottom)) {
     throw std::invalid_argument("hybrid: band_top must lie above band_bottom");
+  }
   if (!(p.exchange_interval > 0.0) || !std::isfinite(p.exchange_interval))
     throw std::invalid_argument("hybrid: exchange_interval must be > 0");
   if (!(p.cross_cell_width >= 0.0) || !std::isfinite(p.cross_cell_width))
@@ -73,17 +80,57 @@ void check_ids(const HybridState& s) {
     }
 }
 
+std::size_t pilot_slabs(const AutoBand& a) { return static_cast<std::size_t>(std::ceil(a.highest / a.slab)) + 1; }
+
 }  // namespace
+
+BandPlacement place_band(const AutoBand& a, const std::vector<double>& collisions,
+                         const std::vector<double>& occupancy, std::int64_t snapshots, double cycles) {
+  const auto n = std::min(collisions.size(), occupancy.size());
+  const auto window_rate = [&](double b) {
+    const auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor(b / a.slab + 1e-9)));
+    const auto k1 = static_cast<std::size_t>(std::max(0.0, std::floor((b + a.width) / a.slab + 1e-9)));
+    double c = 0.0, g = 0.0;
+    for (std::size_t k = k0; k < std::min(k1, n); ++k) {
+      c += collisions[k];
+      g += occupancy[k];
+    }
+    const double grains = snapshots > 0 ? g / static_cast<double>(snapshots) : 0.0;
+    return grains > 0.0 && cycles > 0.0 ? 2.0 * c / (grains * cycles) : 0.0;
+  };
+  // Candidate bottoms on the slab grid from the lowest allowed one; scan down from the top so
+  // that "this window and every one above it" is one running condition.
+  const double first = a.slab * std::ceil(a.lowest / a.slab - 1e-9);
+  const double last = a.highest - a.width;
+  BandPlacement out{last, a.highest, false};
+  if (first > last) return out;
+  const auto steps = static_cast<std::int64_t>(std::floor((last - first) / a.slab + 1e-9));
+  for (std::int64_t i = steps; i >= 0; --i) {
+    const double b = first + static_cast<double>(i) * a.slab;
+    if (!(window_rate(b) < a.threshold)) break;
+    out = {b, b + a.width, true};
+  }
+  return out;
+}
 
 HybridState split_initial(const HybridParams& p, const md::MDState& all) {
   HybridState s;
+  const bool pilot = p.auto_band.enabled;
+  const double band_top = pilot ? std::numeric_limits<double>::infinity() : p.band_top;
+  s.band_bottom = pilot ? band_top : p.band_bottom;
+  s.band_top = band_top;
+  if (pilot) {
+    s.pilot.done = false;
+    s.pilot.collisions.assign(pilot_slabs(p.auto_band), 0.0);
+    s.pilot.occupancy.assign(pilot_slabs(p.auto_band), 0.0);
+  }
   s.time = all.time;
   s.next_exchange = static_cast<std::int64_t>(std::floor(all.time / p.exchange_interval)) + 1;
   s.md.time = s.dsmc.time = all.time;
   for (std::size_t k = 0; k < all.grains.size(); ++k) {
     const GrainState& g = all.grains[k];
     const bool resting = !all.resting.empty() && all.resting[k];
-    if (g.r.z() > p.band_top && !resting) {
+    if (g.r.z() > band_top && !resting) {
       s.dsmc.grains.push_back(g);
       s.dsmc_ids.push_back(static_cast<std::int64_t>(k));
     } else {
@@ -192,6 +239,9 @@ struct Simulation::Impl {
   std::vector<std::int64_t> md_ids, dsmc_ids;
   std::int64_t next_exchange = 1;
   BandCounters band;
+  double band_bottom = 0.0, band_top = 0.0;  // in use (HybridState)
+  PilotRecord pilot;
+  bool counting = false;  // the pilot counts the MD's collisions in the current interval
   std::function<void(double)> observer;
   mutable std::vector<GrainState> all;  // identity order, assembled on demand
   mutable bool all_valid = false;
@@ -201,8 +251,52 @@ struct Simulation::Impl {
   void start(md::MDState m, kinetic::DsmcState d) {
     md = std::make_unique<md::Simulation>(p.md, std::move(m));
     start_dsmc(std::move(d));
-    if (observer) md->set_collision_observer(observer);
+    install_md_observer();
     all_valid = false;
+  }
+  // During the pilot the MD's collisions are also counted by height (a wrapper only then, so a
+  // placed band costs no extra call per collision).
+  void install_md_observer() {
+    if (pilot.done) {
+      md->set_collision_observer(observer);
+      return;
+    }
+    md->set_collision_observer([this](double z) {
+      if (counting) {
+        const double k = std::floor(z / p.auto_band.slab);
+        if (k >= 0.0 && k < static_cast<double>(pilot.collisions.size())) pilot.collisions[static_cast<std::size_t>(k)] += 1.0;
+      }
+      if (observer) observer(z);
+    });
+  }
+  // The interval (exchange k-1, exchange k] with k = next_exchange is counted once it starts at or
+  // after measure_from.
+  void update_counting() {
+    counting = !pilot.done && exchange_time(next_exchange - 1) >= p.auto_band.measure_from * (1.0 - 1e-12);
+  }
+  // The pilot at exchange time te: a snapshot of the grains by height if the interval was
+  // counted; at the pilot's end the band is placed.
+  void pilot_exchange(double te) {
+    const AutoBand& a = p.auto_band;
+    const auto& inc = md->incremental();
+    if (counting) {
+      for (std::size_t e = 0; e < inc.external_count(); ++e) {
+        if (!inc.present(e)) continue;
+        const double k = std::floor(inc.grain_now(e).r.z() / a.slab);
+        if (k >= 0.0 && k < static_cast<double>(pilot.occupancy.size())) pilot.occupancy[static_cast<std::size_t>(k)] += 1.0;
+      }
+      ++pilot.snapshots;
+    }
+    if (te < a.pilot_end * (1.0 - 1e-12)) return;
+    const double cycles = static_cast<double>(pilot.snapshots) * p.exchange_interval / a.period;
+    const BandPlacement b = place_band(a, pilot.collisions, pilot.occupancy, pilot.snapshots, cycles);
+    band_bottom = b.bottom;
+    band_top = b.top;
+    pilot.found = b.found;
+    pilot.done = true;
+    pilot.md_events = md->counters().events;
+    counting = false;
+    install_md_observer();
   }
   void start_dsmc(kinetic::DsmcState d) {
     dsmc = std::make_unique<kinetic::Simulation>(p.dsmc, std::move(d));
@@ -236,7 +330,7 @@ struct Simulation::Impl {
     bool dsmc_changed = false;
     // The MD's grains that can meet a DSMC grain or leave: at or above the lowest DSMC grain's
     // layer, or above the band (read at the exchange time without synchronising the MD).
-    double z_min = p.band_top;
+    double z_min = band_top;
     for (const GrainState& g : ds.grains) z_min = std::min(z_min, g.r.z());
     const double h = band_layer_height(p);
     const double z_cut = h * std::floor(z_min / h);
@@ -265,7 +359,7 @@ struct Simulation::Impl {
     std::vector<GrainState> up;
     std::vector<std::int64_t> up_ids;
     for (std::size_t k = 0; k < near.size(); ++k) {
-      if (!(near[k].r.z() > p.band_top)) continue;
+      if (!(near[k].r.z() > band_top)) continue;
       up.push_back(mdi.remove(ext[k]));
       up_ids.push_back(md_ids[ext[k]]);
       md_ids[ext[k]] = -1;
@@ -284,7 +378,7 @@ struct Simulation::Impl {
       bool handed = false;
       // (A grain already down at the plate, possible after refusals, waits in the DSMC: the MD
       // takes grains clear of the plate's surface only.)
-      if (g.r.z() < p.band_bottom && !ds.resting[k] && g.r.z() > p.md.plate.z(ds.time) + 0.5 + 1e-9) {
+      if (g.r.z() < band_bottom && !ds.resting[k] && g.r.z() > p.md.plate.z(ds.time) + 0.5 + 1e-9) {
         if (clear(g.r)) {
           handed = true;
         } else if (shift_clear(clear, g.r, p.md.width_x, p.md.width_y)) {
@@ -341,6 +435,13 @@ Simulation::Simulation(const HybridParams& params, HybridState state) : impl_(st
   impl_->next_exchange = state.next_exchange;
   impl_->band = state.band;
   impl_->band_dissipated = state.band_dissipated;
+  impl_->pilot = std::move(state.pilot);
+  if (!impl_->pilot.done && !params.auto_band.enabled)
+    throw std::invalid_argument("hybrid: a pilot is under way but the band is not automatic");
+  // A state made without a band (by hand, in tests) takes the params' band.
+  const bool has_band = impl_->pilot.done ? state.band_top > state.band_bottom : true;
+  impl_->band_bottom = has_band ? state.band_bottom : params.band_bottom;
+  impl_->band_top = has_band ? state.band_top : params.band_top;
   const bool fresh = (state.rng[0] | state.rng[1] | state.rng[2] | state.rng[3]) == 0;
   // A stream of its own, derived from the DSMC's seed (so a fresh run is a function of the scene).
   impl_->rng = kinetic::Rng(fresh ? kinetic::rng_state_from_seed(params.dsmc.seed ^ 0x6a09e667f3bcc908ULL)
@@ -354,10 +455,13 @@ void Simulation::advance_to(double t) {
   Impl& m = *impl_;
   if (!(t >= time()))
     throw std::invalid_argument("hybrid advance_to: time " + std::to_string(t) + " is before the current time");
+  m.update_counting();
   for (double te = m.exchange_time(m.next_exchange); te <= t; te = m.exchange_time(m.next_exchange)) {
     m.advance_both(te, false);
-    m.exchange();
+    if (!m.pilot.done) m.pilot_exchange(te);
+    if (m.pilot.done) m.exchange();  // (the exchange that ends the pilot hands the gas to the DSMC)
     ++m.next_exchange;
+    m.update_counting();
   }
   m.advance_both(t, true);
 }
@@ -396,7 +500,7 @@ double Simulation::potential_energy() const {
 
 void Simulation::set_collision_observer(std::function<void(double z)> observer) {
   impl_->observer = std::move(observer);
-  impl_->md->set_collision_observer(impl_->observer);
+  impl_->install_md_observer();
   impl_->dsmc->set_collision_observer(impl_->observer);
 }
 
@@ -411,6 +515,9 @@ HybridState Simulation::export_state() const {
   s.band = impl_->band;
   s.band_dissipated = impl_->band_dissipated;
   s.rng = impl_->rng.state();
+  s.band_bottom = impl_->band_bottom;
+  s.band_top = impl_->band_top;
+  s.pilot = impl_->pilot;
   return s;
 }
 
@@ -419,5 +526,8 @@ const std::vector<GrainState>& Simulation::dsmc_grain_states() const { return im
 
 std::size_t Simulation::md_grains() const { return impl_->md_ids.size(); }
 std::size_t Simulation::dsmc_grains() const { return impl_->dsmc_ids.size(); }
+double Simulation::band_bottom() const { return impl_->band_bottom; }
+double Simulation::band_top() const { return impl_->band_top; }
+const PilotRecord& Simulation::pilot() const { return impl_->pilot; }
 
 }  // namespace shaker::hybrid

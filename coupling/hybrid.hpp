@@ -15,6 +15,46 @@
 
 namespace shaker::hybrid {
 
+// The automatic band (hybrid.band = "auto", docs/hybrid.md §4): the run starts as pure MD (every
+// grain in the MD); over the pilot's last part the MD's collisions and grains are counted by
+// height, and at the first exchange at or after pilot_end the band is placed (place_band) and the
+// grains above it go to the DSMC.
+struct AutoBand {
+  bool enabled = false;
+  double pilot_end = 0.0;     // internal time
+  double measure_from = 0.0;  // internal time: counting starts at the first exchange at or after it
+  double period = 1.0;        // the plate's period (internal time), for rates per cycle
+  double threshold = 0.5;     // collisions per grain per cycle
+  double width = 10.0;        // band_top - band_bottom
+  double lowest = 4.0;        // lowest band_bottom allowed (clear of the plate)
+  double highest = 299.0;     // highest band_top allowed (below the lid)
+  double slab = 1.0;          // height of the pilot's slabs, from the plate's mean position up
+};
+
+// The pilot's counts, per slab of AutoBand::slab (part of the state: a resumed run places the
+// same band).
+struct PilotRecord {
+  bool done = true;                // the band is placed (always, with a manual band)
+  std::vector<double> collisions;  // the MD's grain-grain collisions by contact height
+  std::vector<double> occupancy;   // grains by height, summed over the snapshots
+  std::int64_t snapshots = 0;      // one per exchange counted
+  std::uint64_t md_events = 0;     // the MD's events when the band was placed: the pilot's cost
+  bool found = true;               // false: no height was dilute enough, the band went to the top
+};
+
+struct BandPlacement {
+  double bottom = 0.0, top = 0.0;
+  bool found = false;
+};
+
+// The band's bottom is the lowest height b >= lowest such that the collisions per grain per cycle
+// pooled over [b, b + width) (2 x collisions / (mean grains x cycles)), and over every such
+// window above it up to highest, are below threshold; a window without grains counts as dilute.
+// When no height qualifies the band goes to the top (found = false), so the run stays pure MD but
+// for the grains that reach it. Slab k covers [k slab, (k+1) slab).
+BandPlacement place_band(const AutoBand& a, const std::vector<double>& collisions,
+                         const std::vector<double>& occupancy, std::int64_t snapshots, double cycles);
+
 struct HybridParams {
   md::MDParams md;
   kinetic::DsmcParams dsmc;  // the same box, plate and collision rule as md
@@ -25,6 +65,7 @@ struct HybridParams {
   // the DSMC's columns); 0 = whole layers. Local cells let the cross collisions follow lateral
   // structure (the frictional layer's convection, docs/hybrid_results.md §2).
   double cross_cell_width = 10.0;
+  AutoBand auto_band;  // enabled: band_bottom and band_top are placed by the pilot
 };
 
 // The height of the band's collision layers: the DSMC's cell height.
@@ -61,10 +102,13 @@ struct HybridState {
   BandCounters band;
   double band_dissipated = 0.0;  // energy lost in the band's MD-DSMC collisions
   kinetic::RngState rng{};       // the band's random stream (all zero = fresh: from the DSMC's seed)
+  double band_bottom = 0.0, band_top = 0.0;  // the band in use (the params' unless placed by a pilot)
+  PilotRecord pilot;
 };
 
 // A fresh state: every grain of `grains` (at `time`, ids 0..N-1) goes to the solver its height
-// says (above band_top: DSMC), all in the MD's resting/last-collision defaults.
+// says (above band_top: DSMC; with an automatic band every grain starts in the MD), all in the
+// MD's resting/last-collision defaults.
 HybridState split_initial(const HybridParams& p, const md::MDState& all);
 
 // The MD-DSMC collisions of an interval dt between grains a (MD) and b (DSMC), both at the same
@@ -122,6 +166,10 @@ class Simulation {
 
   std::size_t md_grains() const;
   std::size_t dsmc_grains() const;
+  // The band in use (before an automatic band is placed: the pilot's, above the lid) and the pilot.
+  double band_bottom() const;
+  double band_top() const;
+  const PilotRecord& pilot() const;
 
  private:
   struct Impl;

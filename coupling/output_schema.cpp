@@ -23,6 +23,14 @@ const OutputRow kHead[] = {
 };
 
 const OutputRow kTail[] = {
+    {"/run", "band_bottom", "double", "σ", kHybridBit, kBed,
+     "the band's bottom in use: `hybrid.band_bottom`, or where the pilot placed it (`hybrid.band = \"auto\"`)"},
+    {"/run", "band_top", "double", "σ", kHybridBit, kBed, "the band's top in use"},
+    {"/run", "pilot_md_events", "int", "", kHybridBit, kBed,
+     "automatic band: the MD's events over the pilot (its cost); 0 with a manual band"},
+    {"/run", "pilot_found", "int", "", kHybridBit, kBed,
+     "automatic band: 1 when a height was dilute enough, 0 when the band went to the top and the run stayed "
+     "pure MD; 1 with a manual band"},
     {"/run", "events_per_second", "double", "1/s", kAll, kBoth, "`events` / `wall_seconds` (0 when no time was measured)"},
     {"/run", "grains", "int", "", kAll, kBoth, "grains.count"},
     {"/run", "time_unit_seconds", "double", "s", kAll, kBoth,
@@ -102,7 +110,7 @@ const OutputRow kTail[] = {
      "grain–grain collisions per grain per cycle: 2 × collisions in the slab / (mean grains in the slab over the "
      "phases × sampled cycles); NaN in an empty slab (collisions_per_grain_per_cycle)"},
     // Hybrid: the band's fields from each solver.
-    {"/band/edges", nullptr, "2", "σ", kHybridBit, kBed, "the band's bottom and top (hybrid.band_bottom, band_top)"},
+    {"/band/edges", nullptr, "2", "σ", kHybridBit, kBed, "the band's bottom and top in use (as /run `band_bottom`, `band_top`)"},
     {"/band/nu_md", nullptr, "np, nz", "", kHybridBit, kBed,
      "volume fraction of the grains the MD held at the sampled instants (`nu_md` + `nu_dsmc` = /profiles/nu)"},
     {"/band/T_md", nullptr, "np, nz", "gσ", kHybridBit, kBed, "temperature of the MD's grains"},

@@ -110,6 +110,13 @@ std::vector<double> collisions_per_grain_per_cycle(const std::vector<double>& nu
   return ncoll;
 }
 
+void write_band_attributes(SchemaWriter& w, const std::vector<double>& band_edges, const hybrid::PilotRecord& pilot) {
+  w.attribute("/run", "band_bottom", band_edges.at(0));
+  w.attribute("/run", "band_top", band_edges.at(1));
+  w.attribute("/run", "pilot_md_events", static_cast<std::int64_t>(pilot.md_events));
+  w.attribute("/run", "pilot_found", static_cast<std::int64_t>(pilot.found ? 1 : 0));
+}
+
 void write_result(const std::string& output, bool overwrite, const ResultInputs& in,
                   const std::function<void(SchemaWriter&)>& counters) {
   const Scene& s = in.scene;
@@ -177,7 +184,7 @@ void write_result(const std::string& output, bool overwrite, const ResultInputs&
     if (in.owners) {
       // The band's fields from each solver: the profiles of the grains each one held at the
       // sampled instants.
-      w.write("/band/edges", std::vector<double>{s.hybrid.band_bottom, s.hybrid.band_top});
+      w.write("/band/edges", in.band_edges);
       const char* owner[2] = {"md", "dsmc"};
       for (std::size_t k = 0; k < 2; ++k) {
         const Profiles q = (*in.owners)[k].finish();

@@ -63,7 +63,11 @@ struct ResultInputs {
   const LateralGrid& lateral;
   std::vector<ProfileSampler>* owners;  // hybrid: the MD's and the DSMC's samplers; else nullptr
   std::uint64_t events;                 // for events_per_second
+  std::vector<double> band_edges;       // hybrid: the band in use (bottom, top)
 };
+
+// Hybrid: the band in use and what its pilot found and cost (/run attributes).
+void write_band_attributes(SchemaWriter& w, const std::vector<double>& band_edges, const hybrid::PilotRecord& pilot);
 
 // Writes the result file atomically (opt.output; overwrite as --force).
 void write_result(const std::string& output, bool overwrite, const ResultInputs& in,

@@ -121,6 +121,7 @@ class Run {
       ++stops_done;
       const double done = bed_ ? static_cast<double>(st.cycle) : st.time * omega0_;
       progress.update(done, static_cast<double>(sim_->counters().events));
+      if constexpr (kHybrid) report_pilot();
       const bool last = i + 1 == static_cast<std::int64_t>(schedule_.size());
       const bool interrupted = pending_signal() != 0 || (opt_.stop_after >= 0 && stops_done >= opt_.stop_after);
       if (interrupted && !last) {
@@ -138,10 +139,15 @@ class Run {
     progress.finish(static_cast<double>(sim_->counters().events));
     record_.wall_seconds = wall();
     const auto& c = sim_->counters();
+    std::vector<double> band_edges;
+    if constexpr (kHybrid) band_edges = {sim_->band_bottom(), sim_->band_top()};
     write_result(opt_.output, opt_.overwrite,
                  {scene_, scene_toml_, record_, sampler_, phase_space_, lateral_,
-                  kHybrid ? &owner_samplers_ : nullptr, c.events},
-                 [&](SchemaWriter& w) { write_counters(w, c); });
+                  kHybrid ? &owner_samplers_ : nullptr, c.events, band_edges},
+                 [&](SchemaWriter& w) {
+                   write_counters(w, c);
+                   if constexpr (kHybrid) write_band_attributes(w, band_edges, sim_->pilot());
+                 });
     std::error_code ec;
     std::filesystem::remove(cp_path, ec);  // the finished result supersedes the checkpoint
     return 0;
@@ -149,6 +155,21 @@ class Run {
 
  private:
   void push(const std::string& name, double x) { record_.series[name].push_back(x); }
+
+  // Says once, when the automatic band has been placed, where it went (in logs as on a terminal).
+  void report_pilot() {
+    const auto& pl = sim_->pilot();
+    if (pilot_reported_ || !pl.done || scene_.hybrid.band != HybridSection::Band::automatic) return;
+    pilot_reported_ = true;
+    if (opt_.quiet && pl.found) return;
+    if (pl.found)
+      std::fprintf(stderr, "\nhybrid: the pilot placed the band at %g-%g sigma\n", sim_->band_bottom(), sim_->band_top());
+    else
+      std::fprintf(stderr,
+                   "\nhybrid: the pilot found no height with fewer than %g collisions per grain per cycle; the band "
+                   "is at the lid and the run stays pure MD (hybrid.band_ncoll, docs/hybrid.md §4)\n",
+                   scene_.hybrid.band_ncoll);
+  }
 
   // The hybrid's per-owner samplers travel in the checkpoint's series (never in the output).
   void checkpoint(const std::string& path) {
@@ -208,6 +229,7 @@ class Run {
   RunRecord record_;
   std::unique_ptr<typename Solver::Simulation> sim_;
   bool sampling_ = false;
+  bool pilot_reported_ = false;
   PhaseSpaceGrid phase_space_;
   LateralGrid lateral_;
 };

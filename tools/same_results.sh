@@ -19,17 +19,23 @@ else
   base="$work/build/shaker"
 fi
 new="$root/build/shaker"
+# The hybrid case runs the hand-placed band (35-45 sigma) that was the only one before
+# hybrid.band existed; a base that knows the key is given it too.
+manual='--set hybrid.band="manual"'
+base_manual=""
+"$base" check scenes/default.toml $manual > /dev/null 2>&1 && base_manual=$manual
+# name|scene|options for both builds|options for the new build only
 cases=(
-  "md|scenes/default.toml|"
-  "hybrid|scenes/default.toml|--set scene.mode=\"hybrid\""
-  "dsmc|tests/regression/tiny_dsmc.toml|"
-  "cube|tests/regression/tiny_cube.toml|"
+  "md|scenes/default.toml||"
+  "hybrid|scenes/default.toml|--set scene.mode=\"hybrid\" $base_manual|$([ -z "$base_manual" ] && echo "$manual")"
+  "dsmc|tests/regression/tiny_dsmc.toml||"
+  "cube|tests/regression/tiny_cube.toml||"
 )
 fail=0
 for c in "${cases[@]}"; do
-  IFS='|' read -r name scene extra <<< "$c"
+  IFS='|' read -r name scene extra newonly <<< "$c"
   eval "\"$base\" run \"$scene\" -o \"$work/$name.base.h5\" --quiet $extra"
-  eval "\"$new\" run \"$scene\" -o \"$work/$name.new.h5\" --quiet $extra"
+  eval "\"$new\" run \"$scene\" -o \"$work/$name.new.h5\" --quiet $extra $newonly"
   if /usr/bin/python3 tests/unit/app/same_output.py "$work/$name.base.h5" "$work/$name.new.h5" --all-attrs; then
     echo "same: $name ($scene $extra)"
   else

@@ -83,7 +83,7 @@ def main():
         jobs[("md", seed)] = (os.path.join(a.out, f"md_s{seed}.h5"), common + ['scene.mode="md"'])
         for lo, hi in BANDS:
             jobs[((lo, hi), seed)] = (os.path.join(a.out, f"hybrid_{lo:g}_{hi:g}_s{seed}.h5"),
-                                      common + ['scene.mode="hybrid"', f"hybrid.band_bottom={lo}",
+                                      common + ['scene.mode="hybrid"', 'hybrid.band="manual"', f"hybrid.band_bottom={lo}",
                                                 f"hybrid.band_top={hi}"])
         for label, sets in KNOBS:
             jobs[(label, seed)] = (os.path.join(a.out, f"hybrid_{label.replace(' ', '_')}_s{seed}.h5"),

@@ -192,7 +192,7 @@ with h5py.File("hyb.h5", "r") as f:
     assert list(f["/band/edges"][()]) == [14.0, 20.0]
     assert not any(k.startswith("band_sampler") for k in f.keys())
 PYEOF
-printf '[scene]\nmode = "hybrid"\n[hybrid]\nband_bottom = 40\nband_top = 30\n' > bad_hybrid.toml
+printf '[scene]\nmode = "hybrid"\n[hybrid]\nband = "manual"\nband_bottom = 40\nband_top = 30\n' > bad_hybrid.toml
 expect_status 2 "bad hybrid scene" -- "$SHAKER" check bad_hybrid.toml
 expect_err '^error: bad_hybrid.toml: hybrid.band_top: must lie above hybrid.band_bottom \(given 30 with band_bottom 40' "hybrid band message"
 printf '[scene]\nmode = "dsmc"\n[dsmc]\ncollison = "enskog"\nweight = 2\n' > bad_dsmc.toml

@@ -182,17 +182,31 @@ TEST(Scene, HybridBandRules) {
   EXPECT_EQ(to_toml(parse_scene(to_toml(ok), "resolved.toml")), to_toml(ok));
   EXPECT_TRUE(errors_of(kBase, {{"hybrid.band_top", "20"}}).empty());  // mode md: not checked
   auto first = [](const std::vector<Diagnostic>& d) { return d.empty() ? Diagnostic{} : d.front(); };
-  const Override hyb{"scene.mode", "\"hybrid\""};
-  auto d = errors_of(kBase, {hyb, {"hybrid.band_top", "30"}});
+  const Override hyb{"scene.mode", "\"hybrid\""}, manual{"hybrid.band", "\"manual\""};
+  auto d = errors_of(kBase, {hyb, manual, {"hybrid.band_top", "30"}});
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(first(d).key, "hybrid.band_top");
   EXPECT_NE(first(d).what.find("must lie above hybrid.band_bottom"), std::string::npos) << first(d).what;
-  d = errors_of(kBase, {hyb, {"hybrid.band_bottom", "3.5"}});
+  d = errors_of(kBase, {hyb, manual, {"hybrid.band_bottom", "3.5"}});
   ASSERT_EQ(d.size(), 1u);
   EXPECT_NE(first(d).what.find("too close to the plate"), std::string::npos) << first(d).what;
-  d = errors_of(kBase, {hyb, {"hybrid.band_top", "99.5"}});
+  d = errors_of(kBase, {hyb, manual, {"hybrid.band_top", "99.5"}});
   ASSERT_EQ(d.size(), 1u);
   EXPECT_NE(first(d).what.find("at or above the lid"), std::string::npos) << first(d).what;
+  // The automatic band (the default): a hand-placed edge would be ignored, so it is refused;
+  // the pilot must fit in the transient and the band between plate and lid.
+  EXPECT_EQ(ok.hybrid.band, HybridSection::Band::automatic);
+  d = errors_of(kBase, {hyb, {"hybrid.band_bottom", "30"}});
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(first(d).key, "hybrid.band_bottom");
+  EXPECT_NE(first(d).what.find("used only with hybrid.band = \"manual\""), std::string::npos) << first(d).what;
+  d = errors_of(kBase, {hyb, {"hybrid.pilot_cycles", "51"}});
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(first(d).key, "hybrid.pilot_cycles");
+  d = errors_of(kBase, {hyb, {"hybrid.band_width", "96"}});
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(first(d).key, "hybrid.band_width");
+  EXPECT_TRUE(errors_of(kBase, {hyb, {"hybrid.band_width", "95"}}).empty());
   d = errors_of(kBase, {hyb, {"scene.geometry", "\"periodic_cube\""}, {"run.duration", "1"}});
   EXPECT_TRUE(std::any_of(d.begin(), d.end(), [](const Diagnostic& x) {
     return x.key == "scene.geometry" && x.what.find("allowed \"vibrated_bed\"") != std::string::npos;

@@ -1,7 +1,8 @@
-# The hybrid's band (handovers, conservation, restart); the driver's schedule, checkpoint rules
+# The hybrid's band (handovers, conservation, restart, automatic placement); the driver's schedule, checkpoint rules
 # and output table.
 shaker_unit_test(test_coupling SOURCES
   test_hybrid.cpp
+  test_auto_band.cpp
   test_schedule.cpp
   test_checkpoint_rules.cpp
   test_output.cpp

@@ -33,6 +33,7 @@ height = 120.0
 amplitude = 3.0
 frequency = 169.0
 [hybrid]
+band = "manual"
 band_bottom = 14.0
 band_top = 20.0
 exchange_interval = 0.05
