@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/collision.hpp"
+#include "core/interrupt.hpp"
 #include "core/particle_solver.hpp"
 #include "kinetic/collision_cells.hpp"
 #include "kinetic/random.hpp"
@@ -355,6 +356,7 @@ void Simulation::advance_to(double t) {
   if (!(t >= time()))
     throw std::invalid_argument("hybrid advance_to: time " + std::to_string(t) + " is before the current time");
   for (double te = m.exchange_time(m.next_exchange); te <= t; te = m.exchange_time(m.next_exchange)) {
+    throw_if_interrupted();  // the driver then checkpoints its copy of the last stop's state
     m.advance_both(te, false);
     m.exchange();
     ++m.next_exchange;

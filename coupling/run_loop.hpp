@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "core/interrupt.hpp"
 #include "core/lateral_map.hpp"
 #include "core/particle_solver.hpp"
 #include "core/phase_space.hpp"
@@ -27,8 +29,9 @@
 
 namespace shaker {
 
-// While alive, SIGINT and SIGTERM are recorded instead of ending the process (the previous
-// handlers come back on destruction).
+// While alive, SIGINT and SIGTERM are recorded (core/interrupt.hpp) instead of ending the process;
+// a second one exits at once (status 128 + signal) after removing the registered files. The
+// previous handlers come back on destruction. The driver holds one for a whole run.
 class SignalGuard {
  public:
   SignalGuard();
@@ -71,8 +74,9 @@ class Run {
     sim_ = std::make_unique<typename Solver::Simulation>(params_, Solver::initial_state(scene_, params_));
   }
 
-  void start_from(Checkpoint cp) {
-    check_checkpoint_solver(cp.solver, Solver::tag(), scene_.scene.mode, opt_.output);
+  // `source` (the checkpoint's path) is named by every refusal.
+  void start_from(Checkpoint cp, const std::string& source) {
+    check_checkpoint_solver(cp.solver, Solver::tag(), scene_.scene.mode, source);
     record_.next_stop = cp.record.next_stop;
     record_.wall_seconds = cp.record.wall_seconds;
     record_.series = std::move(cp.record.series);
@@ -80,7 +84,11 @@ class Run {
     check_checkpoint_record(record_,
                             {bed_, kHybrid, static_cast<std::size_t>(sampler_.grid().nz), phase_space_.size(),
                              lateral_.size(), schedule_.size()},
-                            opt_.output);
+                            source);
+    const auto& state = Solver::state_of(cp);
+    const double stop_time = record_.next_stop > 0 ? schedule_[static_cast<std::size_t>(record_.next_stop - 1)].time : 0.0;
+    check_checkpoint_state(grain_count(state), static_cast<std::size_t>(scene_.grains.count), state.time, stop_time,
+                           source);
     sampler_.restore(cp.sampler_raw);
     if constexpr (kHybrid) {
       for (std::size_t k = 0; k < owner_samplers_.size(); ++k) {
@@ -109,13 +117,23 @@ class Run {
     auto wall = [&] {
       return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
-    const SignalGuard signals;
-
+    keep_stop_state();
     std::int64_t stops_done = 0;
     for (auto i = record_.next_stop; i < static_cast<std::int64_t>(schedule_.size()); ++i) {
       const Stop& st = schedule_[static_cast<std::size_t>(i)];
       sampling_ = bed_ && st.cycle >= scene_.run.transient_cycles;  // collisions counted from here on
-      sim_->advance_to(st.time);
+      ncoll_at_stop_ = record_.ncoll_counts;
+      try {
+        sim_->advance_to(st.time);
+      } catch (const Interrupted&) {
+        // Back to the last stop: its state, its collision counts; next_stop still names stop i.
+        record_.ncoll_counts = ncoll_at_stop_;
+        record_.wall_seconds = wall();
+        checkpoint(cp_path, stop_state());
+        std::fprintf(stderr, "\ninterrupted: checkpoint written to %s; continue with: shaker resume %s\n",
+                     cp_path.c_str(), cp_path.c_str());
+        return 1;
+      }
       measure(st);
       record_.next_stop = i + 1;
       ++stops_done;
@@ -123,16 +141,17 @@ class Run {
       progress.update(done, static_cast<double>(sim_->counters().events));
       const bool last = i + 1 == static_cast<std::int64_t>(schedule_.size());
       const bool interrupted = pending_signal() != 0 || (opt_.stop_after >= 0 && stops_done >= opt_.stop_after);
+      if (!last) keep_stop_state();
       if (interrupted && !last) {
         record_.wall_seconds = wall();
-        checkpoint(cp_path);
+        checkpoint(cp_path, stop_state());
         std::fprintf(stderr, "\ninterrupted: checkpoint written to %s; continue with: shaker resume %s\n",
                      cp_path.c_str(), cp_path.c_str());
         return 1;
       }
       if (checkpoint_due(st, last, scene_.run.checkpoint_every)) {
         record_.wall_seconds = wall();
-        checkpoint(cp_path);
+        checkpoint(cp_path, stop_state());
       }
     }
     progress.finish(static_cast<double>(sim_->counters().events));
@@ -150,12 +169,29 @@ class Run {
  private:
   void push(const std::string& name, double x) { record_.series[name].push_back(x); }
 
+  using State = typename Solver::State;
+  // The MD engine keeps its state() at the last stop through an interrupted advance
+  // (md/engine.cpp advance_to); the DSMC and the hybrid change theirs in place, so the run keeps
+  // a copy taken at each stop (a small cost beside the steps between two stops).
+  static constexpr bool kKeepsStopState = std::is_same_v<Solver, MdSolver>;
+  void keep_stop_state() {
+    if constexpr (!kKeepsStopState) stop_state_ = sim_->export_state();
+  }
+  State stop_state() const {
+    if constexpr (kKeepsStopState) return sim_->export_state();
+    else return *stop_state_;
+  }
+  static std::size_t grain_count(const State& s) {
+    if constexpr (kHybrid) return s.md.grains.size() + s.dsmc.grains.size();
+    else return s.grains.size();
+  }
+
   // The hybrid's per-owner samplers travel in the checkpoint's series (never in the output).
-  void checkpoint(const std::string& path) {
+  void checkpoint(const std::string& path, const State& state) {
     if constexpr (kHybrid)
       for (std::size_t k = 0; k < owner_samplers_.size(); ++k)
         record_.series[kOwnerSamplerSeries[k]] = owner_samplers_[k].raw();
-    write_checkpoint(path, scene_toml_, sim_->export_state(), sampler_.raw(), record_);
+    write_checkpoint(path, scene_toml_, state, sampler_.raw(), record_);
     if constexpr (kHybrid)
       for (const char* k : kOwnerSamplerSeries) record_.series.erase(k);
   }
@@ -207,6 +243,8 @@ class Run {
   ProfileSampler sampler_;
   RunRecord record_;
   std::unique_ptr<typename Solver::Simulation> sim_;
+  std::optional<State> stop_state_;              // !kKeepsStopState: the state at the last stop
+  std::vector<std::uint64_t> ncoll_at_stop_;     // record_.ncoll_counts at the last stop
   bool sampling_ = false;
   PhaseSpaceGrid phase_space_;
   LateralGrid lateral_;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/interrupt.hpp"
 #include "core/particle_solver.hpp"
 #include "kinetic/collision_cells.hpp"
 #include "kinetic/collision_sampling.hpp"
@@ -180,6 +181,7 @@ struct Simulation::Impl {
     view_valid = false;
     FlightTally ft;
     while (time < t) {
+      throw_if_interrupted();  // the driver then checkpoints its copy of the last stop's state
       const double a = time, b = std::min(t, next_grid_point(a)), m = 0.5 * (a + b);
       fly_all(a, m, ft);
       sort_and_collide(m, b - a);

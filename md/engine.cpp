@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/collision.hpp"
+#include "core/interrupt.hpp"
 #include "core/plate.hpp"
 #include "md/cell_grid.hpp"
 #include "md/event_calendar.hpp"
@@ -137,7 +138,19 @@ class EngineT final : public FullEngine {
     if (!(t >= now_))
       throw std::invalid_argument("MD advance_to: time " + std::to_string(t) +
                                   " is before the current time " + std::to_string(now_));
-    run_until(t);
+    // An interrupt inside the advance leaves state() at this stop: grains, resting flags and
+    // time change only in sync_all; the live tallies are put back here.
+    const EnergyBudget budget = state_.budget;
+    const Counters counters = state_.counters;
+    last_collision_at_stop_ = state_.last_collision;
+    try {
+      run_until(t);
+    } catch (const Interrupted&) {
+      state_.budget = budget;
+      state_.counters = counters;
+      state_.last_collision.swap(last_collision_at_stop_);
+      throw;
+    }
     now_ = t;
     sync_all(t);
     if (gone_count_ > 0) compact();
@@ -716,9 +729,11 @@ class EngineT final : public FullEngine {
   }
 
   void run_until(double t_end) {
+    std::uint32_t poll = 0;
     while (!queue_.empty()) {
       const double t = queue_.top_time();
       if (t > t_end) break;
+      if ((++poll & 4095u) == 0) throw_if_interrupted();  // SIGINT/SIGTERM seen within a few thousand events
       const int i = queue_.top();
       queue_.pop();
       // The next event's records are requested while this one executes (memory latency, not
@@ -1210,6 +1225,7 @@ class EngineT final : public FullEngine {
   bool bulk_ = false;  // predict_all: predictions store their times, the calendar is built after
   std::uint64_t same_time_events_ = 0;
 
+  std::vector<double> last_collision_at_stop_;  // state_.last_collision when advance_to began
   std::vector<int> ext_;  // internal index -> index in state_ (grains sorted by cell)
   std::vector<int> int_of_;  // index in state_ -> internal index, -1 once removed
   std::size_t gone_count_ = 0;

@@ -18,6 +18,8 @@
 #include <memory>
 #include <sstream>
 
+#include "core/interrupt.hpp"
+
 namespace shaker::hydro {
 
 std::size_t SolveRecord::stage_index(const std::string& name) {
@@ -103,6 +105,7 @@ class Strategy {
   Strategy(const StrategySettings& s, SolveRecord& rec) : s_(s), rec_(rec), backend_(make_backend(s.backend)) {}
 
   bool newton(const BandSystem& sys, std::vector<double>& u, const std::string& stage, SolveSettings st) {
+    throw_if_interrupted();  // SIGINT/SIGTERM: seen between solves (the backends are C code)
     std::vector<double> trial = u;
     const SolveResult r = backend_->solve(sys, trial, st);
     rec_.append(stage, r);
