@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 
 namespace shaker {
 
@@ -56,21 +57,45 @@ void write_dataset(hid_t file_group, const std::string& leaf, hid_t memtype, con
 
 }  // namespace
 
+std::uint64_t digest_item(const std::string& name, const void* data, std::size_t bytes) {
+  std::uint64_t h = 14695981039346656037ULL;
+  auto add = [&](const unsigned char* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ULL;
+  };
+  add(reinterpret_cast<const unsigned char*>(name.c_str()), name.size() + 1);
+  add(static_cast<const unsigned char*>(data), bytes);
+  return h;
+}
+
 H5Writer::H5Writer(std::string path, bool overwrite) : path_(std::move(path)) {
   const fs::path p(path_);
-  if (fs::exists(p) && !overwrite) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(p, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw InputError(path_, "", "not a regular file (a directory or a device): never replaced, even with --force");
+  if (fs::exists(st) && !overwrite) {
     throw InputError(path_, "", "output file exists (use --force to overwrite it)");
   }
   const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
   if (!fs::is_directory(dir)) throw InputError(path_, "", "the output folder does not exist");
   tmp_ = path_ + ".tmp-" + std::to_string(::getpid());
+  register_file(tmp_);
   file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw InputError(path_, "", "cannot create the output file (permission or disk?)");
+  if (file_ < 0) {
+    std::remove(tmp_.c_str());  // a failed create may leave an empty file behind
+    unregister_file(tmp_);
+    throw InputError(path_, "", "cannot create the file (folder not writable, or disk full)");
+  }
 }
 
 H5Writer::~H5Writer() {
   if (file_ >= 0) H5Fclose(static_cast<hid_t>(file_));
   if (!committed_) std::remove(tmp_.c_str());
+  unregister_file(tmp_);
+}
+
+void H5Writer::fail(const std::exception& e) const {
+  throw std::runtime_error(path_ + ": " + e.what());
 }
 
 std::int64_t H5Writer::group(const std::string& name) {
@@ -97,31 +122,50 @@ std::int64_t H5Writer::group(const std::string& name) {
 
 void H5Writer::write(const std::string& name, const std::vector<double>& data,
                      const std::vector<std::size_t>& dims) {
-  const auto [parent, leaf] = split(name);
-  const hid_t g = static_cast<hid_t>(group(parent));
   try {
-    write_dataset(g, leaf, H5T_NATIVE_DOUBLE, data.data(), dims, data.size());
-  } catch (...) {
+    const auto [parent, leaf] = split(name);
+    const hid_t g = static_cast<hid_t>(group(parent));
+    try {
+      write_dataset(g, leaf, H5T_NATIVE_DOUBLE, data.data(), dims, data.size());
+    } catch (...) {
+      H5Gclose(g);
+      throw;
+    }
     H5Gclose(g);
-    throw;
+  } catch (const std::runtime_error& e) {
+    fail(e);
   }
-  H5Gclose(g);
+  digest_ += digest_item(name, data.data(), data.size() * sizeof(double));
 }
 
 void H5Writer::write(const std::string& name, const std::vector<std::uint64_t>& data,
                      const std::vector<std::size_t>& dims) {
-  const auto [parent, leaf] = split(name);
-  const hid_t g = static_cast<hid_t>(group(parent));
   try {
-    write_dataset(g, leaf, H5T_NATIVE_UINT64, data.data(), dims, data.size());
-  } catch (...) {
+    const auto [parent, leaf] = split(name);
+    const hid_t g = static_cast<hid_t>(group(parent));
+    try {
+      write_dataset(g, leaf, H5T_NATIVE_UINT64, data.data(), dims, data.size());
+    } catch (...) {
+      H5Gclose(g);
+      throw;
+    }
     H5Gclose(g);
-    throw;
+  } catch (const std::runtime_error& e) {
+    fail(e);
   }
-  H5Gclose(g);
+  digest_ += digest_item(name, data.data(), data.size() * sizeof(std::uint64_t));
 }
 
 void H5Writer::attribute(const std::string& grp, const std::string& name, const std::string& value) {
+  digest_ += digest_item(grp + ":" + name, value.data(), value.size());
+  try {
+    string_attribute(grp, name, value);
+  } catch (const std::runtime_error& e) {
+    fail(e);
+  }
+}
+
+void H5Writer::string_attribute(const std::string& grp, const std::string& name, const std::string& value) {
   const hid_t g = static_cast<hid_t>(group(grp));
   const hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, value.size() + 1);
@@ -147,21 +191,36 @@ static void write_scalar_attr(hid_t g, const std::string& name, hid_t type, T va
 }
 
 void H5Writer::attribute(const std::string& grp, const std::string& name, double value) {
-  const hid_t g = static_cast<hid_t>(group(grp));
-  write_scalar_attr(g, name, H5T_NATIVE_DOUBLE, value);
-  H5Gclose(g);
+  digest_ += digest_item(grp + ":" + name, &value, sizeof value);
+  try {
+    const hid_t g = static_cast<hid_t>(group(grp));
+    write_scalar_attr(g, name, H5T_NATIVE_DOUBLE, value);
+    H5Gclose(g);
+  } catch (const std::runtime_error& e) {
+    fail(e);
+  }
 }
 
 void H5Writer::attribute(const std::string& grp, const std::string& name, std::int64_t value) {
-  const hid_t g = static_cast<hid_t>(group(grp));
-  write_scalar_attr(g, name, H5T_NATIVE_INT64, value);
-  H5Gclose(g);
+  digest_ += digest_item(grp + ":" + name, &value, sizeof value);
+  try {
+    const hid_t g = static_cast<hid_t>(group(grp));
+    write_scalar_attr(g, name, H5T_NATIVE_INT64, value);
+    H5Gclose(g);
+  } catch (const std::runtime_error& e) {
+    fail(e);
+  }
 }
 
 void H5Writer::commit() {
-  check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL), "flush");
-  check(H5Fclose(static_cast<hid_t>(file_)), "close");
-  file_ = -1;
+  try {
+    check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL), "flush (disk full?)");
+    const herr_t closed = H5Fclose(static_cast<hid_t>(file_));
+    file_ = -1;
+    check(closed, "close (disk full?)");
+  } catch (const std::runtime_error& e) {
+    fail(e);
+  }
   std::error_code ec;
   fs::rename(tmp_, path_, ec);  // atomic on one file system
   if (ec) throw std::runtime_error("cannot move " + tmp_ + " to " + path_ + ": " + ec.message());
@@ -217,11 +276,15 @@ static std::vector<T> read_any(hid_t file, const std::string& path, const std::s
 }
 
 std::vector<double> H5Reader::read_doubles(const std::string& name, std::vector<std::size_t>* dims) const {
-  return read_any<double>(static_cast<hid_t>(file_), path_, name, H5T_NATIVE_DOUBLE, dims);
+  auto v = read_any<double>(static_cast<hid_t>(file_), path_, name, H5T_NATIVE_DOUBLE, dims);
+  digest_ += digest_item(name, v.data(), v.size() * sizeof(double));
+  return v;
 }
 
 std::vector<std::uint64_t> H5Reader::read_u64(const std::string& name, std::vector<std::size_t>* dims) const {
-  return read_any<std::uint64_t>(static_cast<hid_t>(file_), path_, name, H5T_NATIVE_UINT64, dims);
+  auto v = read_any<std::uint64_t>(static_cast<hid_t>(file_), path_, name, H5T_NATIVE_UINT64, dims);
+  digest_ += digest_item(name, v.data(), v.size() * sizeof(std::uint64_t));
+  return v;
 }
 
 std::string H5Reader::attribute_string(const std::string& object, const std::string& name) const {
@@ -238,6 +301,7 @@ std::string H5Reader::attribute_string(const std::string& object, const std::str
   H5Aclose(a);
   if (st < 0) throw InputError(path_, object + ":" + name, "cannot read attribute");
   s.resize(s.find('\0') == std::string::npos ? s.size() : s.find('\0'));
+  digest_ += digest_item(object + ":" + name, s.data(), s.size());
   return s;
 }
 
@@ -254,11 +318,15 @@ static T read_scalar_attr(hid_t file, const std::string& path, const std::string
 }
 
 double H5Reader::attribute_double(const std::string& object, const std::string& name) const {
-  return read_scalar_attr<double>(static_cast<hid_t>(file_), path_, object, name, H5T_NATIVE_DOUBLE);
+  const double v = read_scalar_attr<double>(static_cast<hid_t>(file_), path_, object, name, H5T_NATIVE_DOUBLE);
+  digest_ += digest_item(object + ":" + name, &v, sizeof v);
+  return v;
 }
 
 std::int64_t H5Reader::attribute_int(const std::string& object, const std::string& name) const {
-  return read_scalar_attr<std::int64_t>(static_cast<hid_t>(file_), path_, object, name, H5T_NATIVE_INT64);
+  const auto v = read_scalar_attr<std::int64_t>(static_cast<hid_t>(file_), path_, object, name, H5T_NATIVE_INT64);
+  digest_ += digest_item(object + ":" + name, &v, sizeof v);
+  return v;
 }
 
 }  // namespace shaker

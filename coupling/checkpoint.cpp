@@ -1,5 +1,8 @@
-// Reading and writing checkpoint files (format version kCheckpointFormat).
+// Reading and writing checkpoint files (format version kCheckpointFormat). Every item written is
+// covered by the checksum attribute /checkpoint:checksum, which a read verifies.
 #include "coupling/checkpoint.hpp"
+
+#include <cstdio>
 
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
@@ -52,12 +55,21 @@ void write_record(H5Writer& w, const std::vector<double>& sampler_raw, const Run
 
 std::vector<GrainState> read_grains(const H5Reader& r, const std::string& at) {
   std::vector<GrainState> g;
-  const auto rr = r.read_doubles(at + "/r");
+  const auto rr = r.read_doubles(at + "/r"), v = r.read_doubles(at + "/v"), w = r.read_doubles(at + "/w");
+  if (rr.size() % 3 != 0 || v.size() != rr.size() || w.size() != rr.size())
+    throw InputError(r.path(), "state", "checkpoint state is inconsistent (grain arrays of different sizes)");
   g.resize(rr.size() / 3);
   unflatten(rr, g, &GrainState::r);
-  unflatten(r.read_doubles(at + "/v"), g, &GrainState::v);
-  unflatten(r.read_doubles(at + "/w"), g, &GrainState::w);
+  unflatten(v, g, &GrainState::v);
+  unflatten(w, g, &GrainState::w);
   return g;
+}
+
+// The digest of everything written, as hex, the last attribute of the file.
+void write_checksum(H5Writer& w) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(w.digest()));
+  w.attribute("/checkpoint", "checksum", std::string(hex));
 }
 
 std::vector<std::uint64_t> dsmc_counters(const kinetic::Counters& c) {
@@ -138,6 +150,7 @@ void write_checkpoint(const std::string& path, const std::string& scene_toml, co
   write_header(w, scene_toml, "md", st.time, rec);
   write_md_state(w, "/state", st);
   write_record(w, sampler_raw, rec);
+  write_checksum(w);
   w.commit();
 }
 
@@ -147,6 +160,7 @@ void write_checkpoint(const std::string& path, const std::string& scene_toml, co
   write_header(w, scene_toml, "dsmc", st.time, rec);
   write_dsmc_state(w, "/state", st);
   write_record(w, sampler_raw, rec);
+  write_checksum(w);
   w.commit();
 }
 
@@ -166,6 +180,7 @@ void write_checkpoint(const std::string& path, const std::string& scene_toml, co
   w.attribute("/checkpoint", "band_dissipated", st.band_dissipated);
   w.attribute("/checkpoint", "next_exchange", st.next_exchange);
   write_record(w, sampler_raw, rec);
+  write_checksum(w);
   w.commit();
 }
 
@@ -229,6 +244,14 @@ Checkpoint read_checkpoint(const std::string& path) {
     cp.record.series[name] = r.read_doubles("/record/series/" + name);
     pos = comma + 1;
   }
+  // Every item has been read once: the reader's digest must be the writer's.
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(r.digest()));
+  const std::string stored = r.attribute_string("/checkpoint", "checksum");
+  if (stored != hex)
+    throw InputError(path, "checkpoint.checksum",
+                     "the checkpoint's contents do not match its checksum (the file was altered or damaged; "
+                     "stored " + stored + ", computed " + hex + "): it cannot be resumed");
   return cp;
 }
 

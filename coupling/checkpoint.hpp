@@ -14,7 +14,8 @@
 
 namespace shaker {
 
-constexpr std::int64_t kCheckpointFormat = 1;
+// 2: with /checkpoint:checksum over every other item (verified on read).
+constexpr std::int64_t kCheckpointFormat = 2;
 
 // Names of the record's series that are not plain time series: the (z, v) histograms and the
 // lateral maps (in LateralSums order), written shaped into the output, and the hybrid's
@@ -52,6 +53,7 @@ struct Checkpoint {
   std::vector<double> sampler_raw;
   RunRecord record;
 };
-Checkpoint read_checkpoint(const std::string& path);  // InputError when not a valid checkpoint
+// InputError naming `path` when not a valid checkpoint, or when its checksum does not match.
+Checkpoint read_checkpoint(const std::string& path);
 
 }  // namespace shaker
