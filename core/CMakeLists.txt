@@ -11,6 +11,8 @@ add_library(shaker_core
   scene_check.cpp
   errors.cpp
   hdf5_file.cpp
+  interrupt.cpp
+  output_lock.cpp
   progress.cpp
   version.cpp
 )

@@ -3,9 +3,14 @@
 #include "coupling/driver.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <vector>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
+#include "core/output_lock.hpp"
 #include "coupling/checkpoint.hpp"
 #include "coupling/checkpoint_rules.hpp"
 #include "coupling/run_loop.hpp"
@@ -27,11 +32,50 @@ ProfileGrid profile_grid(const Scene& s) {
   return g;
 }
 
+namespace {
+
+// What every run checks and holds before its first event (docs/scene.md, "Guarantees"): the
+// output and checkpoint paths writable, regular files or nothing, and the output's lock.
+struct Reservation {
+  std::vector<std::unique_ptr<OutputLock>> locks;
+  void lock(const std::string& path, const std::string& lock_path) {
+    for (const auto& l : locks)
+      if (l->lock_path() == lock_path) return;
+    locks.push_back(std::make_unique<OutputLock>(path, lock_path));
+  }
+};
+
+void check_paths(const std::string& output, bool overwrite, bool particles) {
+  check_output_path(output, overwrite, "output");
+  if (particles) check_output_path(checkpoint_path_for(output), true, "checkpoint");
+}
+
+int interrupted_hydro() {
+  std::fprintf(stderr, "\ninterrupted: hydro keeps no checkpoint (a steady solve starts over); nothing written\n");
+  return 1;
+}
+
+}  // namespace
+
 int run_scene(const Scene& scene, const RunOptions& options) {
-  if (std::filesystem::exists(options.output) && !options.overwrite)
-    throw InputError(options.output, "", "output file exists (use --force to overwrite it)");
-  if (scene.scene.mode == Mode::hydro)
-    return hydro::run_hydro(scene, {options.output, options.overwrite, options.quiet});
+  const SignalGuard signals;
+  const bool particles = scene.scene.mode != Mode::hydro;
+  const std::string cp = checkpoint_path_for(options.output);
+  check_paths(options.output, options.overwrite, particles);
+  Reservation held;
+  held.lock(options.output, lock_path_for(options.output));
+  check_paths(options.output, options.overwrite, particles);  // again, now that no other run can change them
+  // A waiting checkpoint belongs to an earlier, interrupted run: only --force gives it up.
+  if (particles && std::filesystem::exists(cp) && !options.overwrite)
+    throw InputError(cp, "", "a checkpoint of an interrupted run on this output exists: continue it with `shaker "
+                             "resume " + cp + "`, or give --force to start afresh (it is then replaced)");
+  if (!particles) {
+    try {
+      return hydro::run_hydro(scene, {options.output, options.overwrite, options.quiet});
+    } catch (const Interrupted&) {
+      return interrupted_hydro();
+    }
+  }
   auto go = [&](auto solver) {
     Run<decltype(solver)> run(scene, to_toml(scene), options);
     run.start_fresh();
@@ -42,16 +86,29 @@ int run_scene(const Scene& scene, const RunOptions& options) {
 }
 
 int resume_run(const std::string& checkpoint_path, const RunOptions& options) {
+  const SignalGuard signals;
+  if (std::filesystem::exists(checkpoint_path) && !std::filesystem::is_regular_file(checkpoint_path))
+    throw InputError(checkpoint_path, "", "not a regular file (a checkpoint is an HDF5 file)");
+  Reservation held;
+  // The checkpoint's own run (or another resume of it) must not be going on.
+  held.lock(checkpoint_path, lock_path_of_checkpoint(checkpoint_path));
   Checkpoint cp = read_checkpoint(checkpoint_path);
   Scene scene = parse_scene(cp.scene_toml, checkpoint_path + ":/scene");
   RunOptions opt = options;
-  if (opt.output.empty()) opt.output = cp.record.output_path;
+  // The result goes beside the checkpoint (the recorded path was relative to the first run's folder).
+  if (opt.output.empty())
+    opt.output = (std::filesystem::path(checkpoint_path).parent_path() /
+                  std::filesystem::path(cp.record.output_path).filename())
+                     .string();
   opt.overwrite = opt.overwrite || cp.record.overwrite;
+  check_paths(opt.output, opt.overwrite, true);
+  held.lock(opt.output, lock_path_for(opt.output));
+  check_paths(opt.output, opt.overwrite, true);
   check_resume_target(checkpoint_path, opt.output);
   // The scene's mode picks the solver; start_from checks the checkpoint's solver tag against it.
   auto go = [&](auto solver) {
     Run<decltype(solver)> run(scene, cp.scene_toml, opt);
-    run.start_from(std::move(cp));
+    run.start_from(std::move(cp), checkpoint_path);
     return run.execute();
   };
   if (scene.scene.mode == Mode::hybrid) return go(HybridSolver{});
