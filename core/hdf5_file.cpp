@@ -291,7 +291,8 @@ std::string H5Reader::attribute_string(const std::string& object, const std::str
   const hid_t a = H5Aopen_by_name(static_cast<hid_t>(file_), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
   if (a < 0) throw InputError(path_, object + ":" + name, "attribute missing");
   const hid_t type = H5Aget_type(a);
-  const std::size_t size = H5Tget_size(type);
+  // One byte more than stored: a fixed-length string written null-padded (h5py) fills its size.
+  const std::size_t size = H5Tget_size(type) + 1;
   std::string s(size, '\0');
   const hid_t mem = H5Tcopy(H5T_C_S1);
   H5Tset_size(mem, size);
