@@ -28,6 +28,9 @@ const char* kMainHelp =
     "  shaker --help | COMMAND --help | --version\n\n"
     "exit status: 0 success, 2 invalid input (scene, option, file), 1 any other failure or an\n"
     "interrupted run (a checkpoint is written; continue it with `shaker resume`).\n"
+    "Guarantees (run and resume): every output path is checked and locked before the first event;\n"
+    "SIGINT/SIGTERM checkpoint the last stop within about a second; checkpoints carry a checksum\n"
+    "that resume verifies; --force replaces only regular files. Details: shaker run --help.\n"
     "Scene keys: docs/scene.md. Output layout: docs/output.md.\n";
 
 const char* kRunHelp =
@@ -38,7 +41,17 @@ const char* kRunHelp =
     "  --force               overwrite an existing result file\n"
     "  --quiet               no progress on stderr\n"
     "  --stop-after N        testing aid: stop as if interrupted after N schedule stops\n"
-    "Checkpoints go to OUT.checkpoint.h5 every run.checkpoint_every cycles and on SIGINT/SIGTERM.\n";
+    "  --interrupt-after N   testing aid: act as on SIGINT at the N-th grain collision\n"
+    "Checkpoints go to OUT.checkpoint.h5 every run.checkpoint_every cycles and on SIGINT/SIGTERM.\n\n"
+    "Before the first event: OUT.h5 and OUT.checkpoint.h5 are checked (their folder exists and takes\n"
+    "a new file; each is a regular file or nothing, never a directory or a device) and OUT.lock is\n"
+    "held for the run's lifetime, so a second run on the same output is refused (exit 2).\n"
+    "--force may replace a regular OUT.h5 and the waiting checkpoint of an earlier, interrupted run;\n"
+    "nothing else, and without it a waiting checkpoint is never deleted.\n"
+    "SIGINT/SIGTERM: within about a second the run writes a checkpoint of its last stop and exits 1;\n"
+    "a second signal exits at once (128 + signal), removing its temporary and lock files. A\n"
+    "checkpoint holds a checksum over its state and scene. Temporary files (OUT.h5.tmp-PID) never\n"
+    "outlive a failed run. Mode hydro keeps no checkpoint: an interrupt ends it, nothing written.\n";
 
 const char* kCheckHelp =
     "usage: shaker check SCENE.toml [--set KEY=VALUE]...\n\n"
@@ -49,8 +62,10 @@ const char* kCheckHelp =
 const char* kResumeHelp =
     "usage: shaker resume CHECKPOINT.h5 [-o OUT.h5] [--force] [--quiet]\n\n"
     "Continues an interrupted run from its checkpoint; the finished output equals that of an\n"
-    "uninterrupted run (same events). The result goes where the original run would have written it\n"
-    "unless -o is given.\n";
+    "uninterrupted run (same events). The result goes beside the checkpoint, under the original\n"
+    "run's file name, unless -o is given. Before any computing: the checkpoint's checksum (over its\n"
+    "state and scene), its solver, grains and time against its stored scene are verified (a refusal\n"
+    "names the checkpoint, exit 2), and the output is checked and locked as for `shaker run`.\n";
 
 struct Args {
   std::string command;
@@ -58,7 +73,7 @@ struct Args {
   std::string output;
   std::vector<Override> overrides;
   bool force = false, quiet = false, help = false;
-  std::int64_t stop_after = -1;
+  std::int64_t stop_after = -1, interrupt_after = -1;
 };
 
 Args parse(const std::vector<std::string>& a) {
@@ -77,14 +92,15 @@ Args parse(const std::vector<std::string>& a) {
     else if (x.rfind("--set=", 0) == 0) r.overrides.push_back(parse_override(x.substr(6)));
     else if (x == "--force") r.force = true;
     else if (x == "--quiet" || x == "-q") r.quiet = true;
-    else if (x == "--stop-after") {
-      const std::string v = value("--stop-after");
+    else if (x == "--stop-after" || x == "--interrupt-after") {
+      const std::string v = value(x.c_str());
+      std::int64_t& n = x == "--stop-after" ? r.stop_after : r.interrupt_after;
       try {
         std::size_t pos = 0;
-        r.stop_after = std::stoll(v, &pos);
-        if (pos != v.size() || r.stop_after < 0) throw std::invalid_argument(v);
+        n = std::stoll(v, &pos);
+        if (pos != v.size() || n < 0) throw std::invalid_argument(v);
       } catch (const std::exception&) {
-        throw InputError("command line", "--stop-after", "must be a whole number >= 0 (given \"" + v + "\")");
+        throw InputError("command line", x, "must be a whole number >= 0 (given \"" + v + "\")");
       }
     } else if (!x.empty() && x[0] == '-') {
       throw InputError("command line", x, "unknown option (see shaker " + r.command + " --help)");
@@ -125,7 +141,7 @@ int cli_main(const std::vector<std::string>& argv) {
     }
     if (a.input.empty()) throw InputError("command line", cmd, "needs an input file (see shaker " + cmd + " --help)");
     if (cmd == "check") {
-      if (!a.output.empty() || a.force || a.stop_after >= 0)
+      if (!a.output.empty() || a.force || a.stop_after >= 0 || a.interrupt_after >= 0)
         throw InputError("command line", cmd, "check takes only SCENE.toml and --set");
       const Scene s = load_scene(a.input, a.overrides);
       std::cout << check_report(s);
@@ -137,6 +153,7 @@ int cli_main(const std::vector<std::string>& argv) {
     opt.overwrite = a.force;
     opt.quiet = a.quiet;
     opt.stop_after = a.stop_after;
+    opt.interrupt_after = a.interrupt_after;
     if (cmd == "run") {
       const Scene s = load_scene(a.input, a.overrides);
       opt.output = a.output.empty() ? default_output(a.input) : a.output;

@@ -14,6 +14,8 @@ struct RunOptions {
   bool overwrite = false;        // --force
   bool quiet = false;            // no progress
   std::int64_t stop_after = -1;  // testing aid: behave as if interrupted after this many schedule stops
+  std::int64_t interrupt_after = -1;  // testing aid: raise SIGINT's flag at this many grain collisions
+                                      // (inside an advance, at a reproducible point)
 };
 
 // Exit status: 0 finished; 1 interrupted (a checkpoint was written) or failed.

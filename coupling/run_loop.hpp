@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -108,6 +109,7 @@ class Run {
     Progress progress("shaker", total, bed_ ? "cycles" : "mean free times",
                       opt_.quiet ? Progress::Style::quiet : Progress::detect(), stderr);
     sim_->set_collision_observer([this](double z) {
+      if (opt_.interrupt_after >= 0 && ++collisions_seen_ == opt_.interrupt_after) g_interrupt_signal.store(SIGINT);
       if (!sampling_) return;
       const auto& g = sampler_.grid();
       const auto k = static_cast<long>(std::floor((z - g.z_min) / g.bin_height));
@@ -130,7 +132,9 @@ class Run {
         record_.ncoll_counts = ncoll_at_stop_;
         record_.wall_seconds = wall();
         checkpoint(cp_path, stop_state());
-        std::fprintf(stderr, "\ninterrupted: checkpoint written to %s; continue with: shaker resume %s\n",
+        std::fprintf(stderr,
+                     "\ninterrupted between stops: checkpoint of the last stop written to %s; continue with: "
+                     "shaker resume %s\n",
                      cp_path.c_str(), cp_path.c_str());
         return 1;
       }
@@ -245,6 +249,7 @@ class Run {
   std::unique_ptr<typename Solver::Simulation> sim_;
   std::optional<State> stop_state_;              // !kKeepsStopState: the state at the last stop
   std::vector<std::uint64_t> ncoll_at_stop_;     // record_.ncoll_counts at the last stop
+  std::int64_t collisions_seen_ = 0;             // for opt_.interrupt_after
   bool sampling_ = false;
   PhaseSpaceGrid phase_space_;
   LateralGrid lateral_;

@@ -9,3 +9,9 @@ add_test(NAME studies_smoke
   COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/studies_smoke.sh)
 set_tests_properties(studies_smoke PROPERTIES LABELS unit TIMEOUT 600)
+
+# Output paths, locks, signals inside advances, checkpoint integrity (exit codes, files left).
+add_test(NAME io_end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/io_test.sh)
+set_tests_properties(io_end_to_end PROPERTIES LABELS unit TIMEOUT 300)
