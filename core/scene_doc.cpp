@@ -28,6 +28,23 @@ resolved scene and derived figures. `--set SECTION.KEY=VALUE` overrides a key wi
 Each section's table gives a key's default, the values the key accepts on its own (brackets:
 closed ends, parentheses: open ends), its unit and its meaning. The cross-key checks at the end
 narrow some of these.
+
+What a run guarantees (`shaker run --help`, `shaker resume --help`):
+
+- **Checked before the first event**: the output `OUT.h5` and its checkpoint `OUT.checkpoint.h5`
+  each a regular file or nothing (never a directory or a device), in a folder that exists and
+  takes a new file; a lock (`OUT.lock`, flock) held for the run's lifetime, so a second run or
+  resume on the same output is refused (exit 2). `resume` checks its output the same way, and
+  writes it beside the checkpoint unless `-o` is given.
+- **`--force` may replace** a regular `OUT.h5` and the waiting checkpoint of an earlier,
+  interrupted run, nothing else; without it a waiting checkpoint is never deleted.
+- **A checkpoint** is written at a stop of the schedule (every `run.checkpoint_every` cycles, and
+  on SIGINT/SIGTERM, which are seen within about a second inside any advance: the last stop's
+  state is written, exit 1; a second signal exits at once). It holds a checksum over its state and
+  scene; `resume` verifies it and checks the state against the stored scene (solver, grains, time),
+  naming the checkpoint when it refuses (exit 2). A resumed run's output equals an uninterrupted
+  one's. Mode hydro keeps no checkpoint: an interrupt ends it with nothing written.
+- **Temporary files** (`OUT.h5.tmp-PID`) are renamed into place or removed, on every failure path.
 )";
 
 // Prose before a section's table.
