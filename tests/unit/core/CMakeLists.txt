@@ -7,5 +7,5 @@ shaker_unit_test(test_scene SOURCES test_scene.cpp test_scene_table.cpp test_sce
                  LIBS shaker::core)
 # The drift test reads the committed page.
 target_compile_definitions(test_scene PRIVATE SHAKER_SCENE_DOC="${PROJECT_SOURCE_DIR}/docs/scene.md")
-shaker_unit_test(test_hdf5 SOURCES test_hdf5.cpp LIBS shaker::core hdf5::hdf5)
+shaker_unit_test(test_hdf5 SOURCES test_hdf5.cpp test_output_lock.cpp LIBS shaker::core hdf5::hdf5)
 shaker_unit_test(test_lateral_map SOURCES test_lateral_map.cpp LIBS shaker::core)

@@ -90,3 +90,42 @@ TEST_F(Hdf5, ReaderErrors) {
   EXPECT_THROW(H5Reader r(txt), InputError);
   EXPECT_THROW(H5Writer("/nonexistent-dir/x.h5", true), InputError);
 }
+
+// The digest a reader computes over everything it read is the writer's, in any reading order,
+// and an altered item changes it.
+TEST_F(Hdf5, ReaderDigestEqualsWriterDigest) {
+  const std::string path = temp_dir() + "/digest.h5";
+  std::uint64_t written = 0;
+  {
+    H5Writer w(path, false);
+    w.write("/a/x", std::vector<double>{1, 2, 3, 4, 5, 6}, {2, 3});
+    w.write("/a/n", std::vector<std::uint64_t>{7, 8});
+    w.attribute("/", "format", std::string("demo"));
+    w.attribute("/a", "t", 0.5);
+    w.attribute("/a", "k", std::int64_t{-3});
+    written = w.digest();
+    w.commit();
+  }
+  H5Reader r(path);
+  (void)r.attribute_int("/a", "k");  // another order than written
+  (void)r.read_u64("/a/n");
+  (void)r.attribute_double("/a", "t");
+  (void)r.read_doubles("/a/x");
+  EXPECT_NE(r.digest(), written);  // one item still unread
+  (void)r.attribute_string("/", "format");
+  EXPECT_EQ(r.digest(), written);
+  EXPECT_NE(digest_item("/a/x", "\1", 1), digest_item("/a/y", "\1", 1));
+  EXPECT_NE(digest_item("/a/x", "\1", 1), digest_item("/a/x", "\2", 1));
+}
+
+// A directory or a device is never replaced, even with overwrite; a failed create leaves nothing.
+TEST_F(Hdf5, NeverReplacesANonRegularFile) {
+  const std::string dir = temp_dir() + "/adir";
+  fs::create_directories(dir);
+  EXPECT_THROW(H5Writer(dir, true), InputError);
+  EXPECT_TRUE(fs::is_directory(dir));
+  EXPECT_THROW(H5Writer("/dev/null", true), InputError);
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_THROW(H5Writer("/proc/shaker-h5-test.h5", true), InputError);
+  for (const auto& e : fs::directory_iterator(temp_dir())) EXPECT_EQ(e.path().filename(), "adir");
+}
