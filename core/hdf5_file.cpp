@@ -17,9 +17,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Silences HDF5's own error printing; we report errors ourselves.
+// Silences HDF5's own error printing; we report errors ourselves. No library shutdown at exit:
+// a file whose close failed (a full disk) stays in HDF5's tables, and closing it again at exit
+// crashes; every file is closed (or its temporary removed) by its owner before then.
 struct QuietHdf5 {
-  QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  QuietHdf5() {
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
 };
 const QuietHdf5 quiet_hdf5;
 
@@ -95,7 +100,7 @@ H5Writer::~H5Writer() {
 }
 
 void H5Writer::fail(const std::exception& e) const {
-  throw std::runtime_error(path_ + ": " + e.what());
+  throw std::runtime_error(path_ + ": " + e.what() + " (is the disk full?)");
 }
 
 std::int64_t H5Writer::group(const std::string& name) {

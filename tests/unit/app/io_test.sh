@@ -13,6 +13,7 @@ work=$(mktemp -d)
 pids=()
 cleanup() {
   for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done
+  mountpoint -q "$work/full" 2>/dev/null && umount "$work/full"
   chmod -R u+w "$work" 2>/dev/null
   rm -rf "$work"
 }
@@ -91,6 +92,20 @@ expect_err '^error: cpdir.checkpoint.h5: the checkpoint path is a directory' "ch
 rmdir cpdir.checkpoint.h5
 [ -z "$(ls empty)" ] && ok || bad "nothing written into the refused directory"
 leftovers "refused outputs"
+# A full disk (a small tmpfs, where this machine lets us mount one): refused before the first
+# event when nothing fits; when it fills up at a checkpoint, exit 1 with nothing left behind.
+mkdir -p full
+if mount -t tmpfs -o size=64k tmpfs full 2>/dev/null; then
+  dd if=/dev/zero of=full/fill bs=1k count=100 2>/dev/null
+  expect_status 2 "full disk" -- "$SHAKER" run "$R/tiny.toml" -o full/x.h5
+  expect_err '^error: full/x.h5: cannot write in the output folder \(No space left on device' "full disk message"
+  no_progress "full disk"
+  rm full/fill; dd if=/dev/zero of=full/fill bs=1k count=40 2>/dev/null
+  expect_status 1 "disk full at a checkpoint" -- "$SHAKER" run "$R/tiny.toml" -o full/x.h5 --quiet
+  expect_err '^error: full/x.checkpoint.h5: HDF5: .*\(is the disk full\?\)' "disk full at a checkpoint message"
+  [ "$(ls full)" = fill ] && ok || bad "a full disk: nothing left ($(ls full))"
+  umount full
+fi
 
 # 2. A second run on the same output is refused while the first runs (even with --force), and a
 # signal inside the first one's long advance is answered within seconds with a checkpoint.
