@@ -2,6 +2,8 @@
 // checkpoint, through the run loop (coupling/run_loop.hpp) with the mode's solver traits.
 #include "coupling/driver.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -87,19 +89,22 @@ int run_scene(const Scene& scene, const RunOptions& options) {
 
 int resume_run(const std::string& checkpoint_path, const RunOptions& options) {
   const SignalGuard signals;
-  if (std::filesystem::exists(checkpoint_path) && !std::filesystem::is_regular_file(checkpoint_path))
+  namespace fs = std::filesystem;
+  if (!fs::exists(checkpoint_path)) throw InputError(checkpoint_path, "", "file not found");
+  if (!fs::is_regular_file(checkpoint_path))
     throw InputError(checkpoint_path, "", "not a regular file (a checkpoint is an HDF5 file)");
   Reservation held;
-  // The checkpoint's own run (or another resume of it) must not be going on.
-  held.lock(checkpoint_path, lock_path_of_checkpoint(checkpoint_path));
+  // The checkpoint's own run (or another resume of it) must not be going on; in a folder that
+  // takes no file, no run can be writing it.
+  const fs::path cp_dir = fs::path(checkpoint_path).has_parent_path() ? fs::path(checkpoint_path).parent_path() : ".";
+  if (::access(cp_dir.c_str(), W_OK | X_OK) == 0)
+    held.lock(checkpoint_path, lock_path_of_checkpoint(checkpoint_path));
   Checkpoint cp = read_checkpoint(checkpoint_path);
   Scene scene = parse_scene(cp.scene_toml, checkpoint_path + ":/scene");
   RunOptions opt = options;
   // The result goes beside the checkpoint (the recorded path was relative to the first run's folder).
   if (opt.output.empty())
-    opt.output = (std::filesystem::path(checkpoint_path).parent_path() /
-                  std::filesystem::path(cp.record.output_path).filename())
-                     .string();
+    opt.output = (fs::path(checkpoint_path).parent_path() / fs::path(cp.record.output_path).filename()).string();
   opt.overwrite = opt.overwrite || cp.record.overwrite;
   check_paths(opt.output, opt.overwrite, true);
   held.lock(opt.output, lock_path_for(opt.output));
