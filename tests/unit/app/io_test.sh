@@ -264,6 +264,15 @@ else
   bad "SIGINT in hydro: exit $st within 10 s, wanted 1"
 fi
 leftovers "hydro"
+# Two SIGINTs while a Newton solve runs (the first is seen only before the next solve): the second
+# exits at once with 130, and the lock file goes with it.
+start_bg hydro2.err "$SHAKER" run hy.toml -o hy.h5
+wait_file hy.lock; sleep 0.5
+kill -INT "$bg"; kill -INT "$bg"
+wait_exit "$bg" 10
+{ [ "$st" -eq 130 ] || [ "$st" -eq 1 ]; } && ok || bad "two SIGINTs in hydro: exit $st, wanted 130 (or 1)"
+[ ! -e hy.h5 ] && ok || bad "hydro: no result after two SIGINTs"
+leftovers "hydro, two signals"
 
 echo "$passes passed, $fails failed"
 [ "$fails" -eq 0 ]
