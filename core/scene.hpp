@@ -128,7 +128,7 @@ struct DsmcSection {
 // position.
 struct HybridSection {
   enum class Band { automatic, manual };
-  Band band = Band::automatic;     // auto: placed after a pure-MD pilot (docs/hybrid.md §4)
+  Band band = Band::automatic;     // auto: placed after a pure-MD pilot (docs/hybrid.md §7)
   double band_ncoll = 0.25;        // auto: collisions per grain per cycle the band must fall below
   double band_width = 10.0;        // auto: sigma, band_top - band_bottom
   std::int64_t pilot_cycles = 10;  // auto: cycles of pure MD before the band is placed

@@ -321,7 +321,7 @@ std::vector<Setting> make_rows() {
   SectionRows<HybridSection> hybrid(rows, "hybrid", &Scene::hybrid);
   hybrid.choice("band", &B::band, kHybridBand, B::Band::automatic)
       .doc("where the band goes: \"auto\" places it after a pure-MD pilot where the collisions per grain per "
-           "cycle fall below `band_ncoll` (docs/hybrid.md §4); \"manual\" at `band_bottom` … `band_top`");
+           "cycle fall below `band_ncoll` (docs/hybrid.md §7); \"manual\" at `band_bottom` … `band_top`");
   hybrid.number("band_ncoll", &B::band_ncoll, 0.25).range(0.0, 1e3, open).unit("collisions per grain per cycle")
       .allowed("0 < value <= 1000 (collisions per grain per cycle)")
       .doc("auto band: the band's own collision rate and that of every band above it must be below this");

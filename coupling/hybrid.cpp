@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/collision.hpp"
+#include "core/interrupt.hpp"
 #include "core/particle_solver.hpp"
 #include "kinetic/collision_cells.hpp"
 #include "kinetic/random.hpp"
@@ -457,6 +458,7 @@ void Simulation::advance_to(double t) {
     throw std::invalid_argument("hybrid advance_to: time " + std::to_string(t) + " is before the current time");
   m.update_counting();
   for (double te = m.exchange_time(m.next_exchange); te <= t; te = m.exchange_time(m.next_exchange)) {
+    throw_if_interrupted();  // the driver then checkpoints its copy of the last stop's state
     m.advance_both(te, false);
     if (!m.pilot.done) m.pilot_exchange(te);
     if (m.pilot.done) m.exchange();  // (the exchange that ends the pilot hands the gas to the DSMC)

@@ -15,7 +15,7 @@
 
 namespace shaker::hybrid {
 
-// The automatic band (hybrid.band = "auto", docs/hybrid.md §4): the run starts as pure MD (every
+// The automatic band (hybrid.band = "auto", docs/hybrid.md §7): the run starts as pure MD (every
 // grain in the MD); over the pilot's last part the MD's collisions and grains are counted by
 // height, and at the first exchange at or after pilot_end the band is placed (place_band) and the
 // grains above it go to the DSMC.
