@@ -251,6 +251,7 @@ class EngineT final : public FullEngine {
   double next_event_time() override { return queue_.empty() ? kInf : queue_.top_time(); }
   const EnergyBudget& live_budget() const override { return state_.budget; }
   const Counters& live_counters() const override { return state_.counters; }
+  void set_plate_impulse_error(double f) override { impulse_error_ = f; }
 
   OverlapReport overlaps() const override {
     OverlapReport r;
@@ -322,12 +323,6 @@ class EngineT final : public FullEngine {
   double resting_energy(const Body& b, double t) const {
     const double v = plate_.vz(t);
     return 0.5 * v * v + g_ * (plate_.z(t) + b.z);
-  }
-  double lab_energy(int i) const {  // of a synchronised free grain
-    const Body& b = body_[i];
-    double e = 0.5 * (b.vx * b.vx + b.vy * b.vy + b.vz * b.vz) + g_ * b.z;
-    if constexpr (kRough) e += rot_energy(i);
-    return e;
   }
 
   // Brings grain i's stored state to time t. For a resting grain this books the plate's work.
@@ -908,14 +903,17 @@ class EngineT final : public FullEngine {
   }
 
   // ------------------------------------------------ plate, resting mode (vibrated bed only)
+  // The plate's work is booked on its own, as the impulse times the plate's velocity at the
+  // impact (as the DSMC's plate_work), and the loss from the rule: the budget then closes only if
+  // the grain's lab-frame energy change really is work minus loss (docs/physics.md, the budget).
   void plate_impact(int i, double t) {
     sync(i, t);
     Body& b = body_[i];
-    const double e_before = lab_energy(i);
     const double zp = plate_.z(t), vp = plate_.vz(t);
     const double depth = zp + 0.5 - b.z;
     if (depth > 0.0) {
-      b.z = zp + 0.5;  // a hair below the surface: put it back (the work is booked below)
+      b.z = zp + 0.5;  // a hair below the surface: put it back, booking the lift as injected
+      state_.budget.injected += g_ * depth;
       // Round-off here includes the plate's phase error, which grows with omega t.
       const double tol = plate_gap_tolerance(plate_, g_, t, b.z, b.vz, 0.5, t);
       if (depth > tol + resolution(t, std::fabs(b.vz - vp))) {
@@ -923,15 +921,14 @@ class EngineT final : public FullEngine {
         ++stats_.plate_repairs;
       }
     }
+    const double vz_before = b.vz;
     const double rel = b.vz - vp;
     double loss = 0.0;
     if ((rel >= 0.0 || -rel < p_.rest_speed) && plate_.az(t) > -g_) {
       loss = 0.5 * (b.vx * b.vx + b.vy * b.vy + rel * rel);
       if constexpr (kRough) loss += rot_energy(i);
-      const double e_after_z = zp + 0.5;
-      start_resting(i, t, 0.5);
-      const double e_after = 0.5 * vp * vp + g_ * e_after_z;
-      book_plate(e_after - e_before, loss);
+      start_resting(i, t, 0.5);  // the grain now moves with the plate: dv_z = vp - vz_before
+      book_plate(vp * (vp - vz_before), loss);
       ++state_.counters.plate_collisions;
       return;
     }
@@ -945,21 +942,21 @@ class EngineT final : public FullEngine {
       } else {
         out = collide_plate(p_.collision, vp, v, nullptr);
       }
+      if (impulse_error_ != 0.0) v = Vec3(b.vx, b.vy, b.vz) + (1.0 + impulse_error_) * (v - Vec3(b.vx, b.vy, b.vz));
       b.vx = v.x();
       b.vy = v.y();
       b.vz = v.z();
       loss = out.energy_loss;
       ++state_.counters.plate_collisions;
     }
-    book_plate(lab_energy(i) - e_before, loss);
+    book_plate(vp * (b.vz - vz_before), loss);
     ++slot_[i].stamp;
     predict(i, t);
   }
-  void book_plate(double lab_change, double loss) {
+  void book_plate(double work, double loss) {
     state_.budget.dissipated_plate += loss;
-    state_.budget.injected += lab_change + loss;
+    state_.budget.injected += work;
   }
-
   // Grain i (synchronised at t) starts riding with the plate at height c above it.
   void start_resting(int i, double t, double c) {
     Body& b = body_[i];
@@ -1031,9 +1028,9 @@ class EngineT final : public FullEngine {
         ++state_.counters.repairs;
         ++stats_.pair_repairs;
       }
-      const double e_before = lab_energy(i);
       const double vp = plate_.vz(t);
       const Body& b = body_[i];
+      const double vz_before = b.vz;
       double loss = 0.5 * (b.vx * b.vx + b.vy * b.vy + (b.vz - vp) * (b.vz - vp));
       if constexpr (kRough) loss += rot_energy(i);
       const double zp = plate_.z(t);
@@ -1042,9 +1039,10 @@ class EngineT final : public FullEngine {
       state_.last_collision[ext_[i]] = t;
       if (observer_) observer_(ki.z - 0.5 * dz);
       start_resting(i, t, c);
-      const double e_after = resting_energy(body_[i], t);
+      // i now moves with j, that is with the plate: the plate's work through j, booked as at
+      // the plate (the grain's lab-frame change is this work minus the loss).
       state_.budget.dissipated_grain += loss;
-      state_.budget.injected += e_after - e_before + loss;
+      state_.budget.injected += vp * (vp - vz_before);
       return;
     }
     wake(j, t);
@@ -1225,6 +1223,7 @@ class EngineT final : public FullEngine {
   std::vector<int> wake_scratch_;
   std::function<void(double)> observer_;
   EngineStats stats_;
+  double impulse_error_ = 0.0;  // test hook only (EngineProbe::set_plate_impulse_error)
 };
 
 }  // namespace

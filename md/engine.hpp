@@ -82,6 +82,9 @@ class EngineProbe {
   virtual double total_energy_now() const = 0;         // E at now(), without synchronising
   virtual const EnergyBudget& live_budget() const = 0;
   virtual const Counters& live_counters() const = 0;
+  // Makes every later plate bounce apply (1 + f) times the rule's velocity change while booking
+  // the rule's loss: a deliberately wrong impulse, so tests can check that the budget sees it.
+  virtual void set_plate_impulse_error(double f) = 0;
 
  protected:
   ~EngineProbe() = default;  // owned and destroyed as a FullEngine
