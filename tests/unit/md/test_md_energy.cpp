@@ -2,7 +2,6 @@
 // still plate) and, in the periodic cube, their energy and momentum, to round-off.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 
 #include "md/simulation.hpp"
@@ -18,13 +17,14 @@ TEST(MdEnergy, ElasticGrainsUnderGravityConserveEnergy) {
   const MDState s = test::lattice_state(600, 12.0, 12.0, 0.6, 29.0, 1.1, 2.0, 0.0, 11);
   Simulation sim(p, s);
   const double e0 = test::total_energy(sim);
-  const auto start = std::chrono::steady_clock::now();
+  // A fixed amount of work (about 4e6 events), checked every 20 time units.
   double t = 0.0;
   double worst = 0.0;
-  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(15)) {
+  while (t < 1000.0) {
     t += 20.0;
     sim.advance_to(t);
     worst = std::max(worst, std::fabs(test::total_energy(sim) - e0) / e0);
+    // Round-off: a few ulps (1e-16) per event over 4e6 events, summed as a random walk or worse.
     ASSERT_LT(worst, 1e-9) << "t = " << t;
   }
   const Counters& c = sim.counters();

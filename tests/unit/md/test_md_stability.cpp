@@ -1,13 +1,12 @@
-// Stability at the extremes: every scene finishes in bounded time, keeps grains in the box and
-// closes the energy budget (E - E0 = injected - dissipated to round-off).
+// Stability at the extremes: every scene finishes within a fixed number of events, keeps grains
+// in the box and closes the energy budget (E - E0 = injected - dissipated to round-off).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "md/simulation.hpp"
+#include "md/engine.hpp"
 #include "md_test_util.hpp"
 
 namespace shaker::md {
@@ -33,7 +32,7 @@ struct Outcome {
   int resting = 0;
 };
 
-Outcome run(const Scene& sc) {
+void run(const Scene& sc, Outcome& o) {
   const double width = 10.0;
   MDParams p = test::bed_params(width, sc.height, sc.amplitude, 0.0, sc.e0, sc.mu);
   p.plate.omega = sc.amplitude > 0.0 ? std::sqrt(sc.accel / sc.amplitude) : 0.0;
@@ -42,26 +41,34 @@ Outcome run(const Scene& sc) {
   p.rest_speed = sc.rest_speed;
   const MDState s = test::lattice_state(sc.grains, width, width, sc.amplitude + 0.55,
                                         sc.height - 1.0, 1.05, 1.0, sc.mu > 0.0 ? 1.0 : 0.0, 7);
-  Simulation sim(p, s);
-  const double e0 = test::total_energy(sim);
+  auto eng = make_engine(p, s);
+  EngineProbe& probe = eng->probe();
+  const double e0 = probe.total_energy_now();
   const double unit = p.plate.omega > 0.0 ? 2.0 * std::numbers::pi / p.plate.omega : 1.0;
-  const auto start = std::chrono::steady_clock::now();
+  // A hang guard instead of a clock: a Zeno sequence or a stuck event loop exceeds any fixed
+  // count; the largest scene here takes under 1e6 events, so 5e7 is far from every honest run.
+  const std::uint64_t max_events = 50'000'000;
+  std::uint64_t events = 0;
   const int steps = 20;
   for (int k = 1; k <= steps; ++k) {
-    sim.advance_to(sc.duration * unit * k / steps);
-    const EnergyBudget& b = sim.budget();
-    const double scale = std::max({std::fabs(e0), b.injected, test::total_energy(sim)});
-    const double err = test::total_energy(sim) - e0 - test::budget_balance(b);
-    EXPECT_LT(std::fabs(err), 1e-11 * scale) << sc.name << " at step " << k;
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20))
-        << sc.name << " is too slow";
+    const double t = sc.duration * unit * k / steps;
+    while (probe.next_event_time() <= t) {
+      ASSERT_LT(++events, max_events) << sc.name << " does not finish at step " << k;
+      probe.step();
+    }
+    eng->advance_to(t);  // no events left before t: synchronises the grains
+    const EnergyBudget& b = probe.live_budget();
+    const double e = probe.total_energy_now();
+    const double scale = std::max({std::fabs(e0), b.injected, e});
+    // Round-off: a few ulps per event of the largest energy, summed over at most 1e6 events.
+    EXPECT_LT(std::fabs(e - e0 - test::budget_balance(b)), 1e-11 * scale)
+        << sc.name << " at step " << k;
   }
-  Outcome o;
-  o.counters = sim.counters();
-  o.kinetic = sim.kinetic_energy();
-  const MDState st = sim.export_state();
+  o.counters = probe.live_counters();
+  const MDState& st = eng->state();
   for (std::size_t i = 0; i < st.grains.size(); ++i) {
     const Vec3& r = st.grains[i].r;
+    o.kinetic += 0.5 * st.grains[i].v.squaredNorm();
     EXPECT_GE(r.z(), p.plate.z(st.time) + 0.5 - 1e-9) << sc.name;
     EXPECT_LE(r.z(), sc.height - 0.5 + 1e-9) << sc.name;
     o.resting += st.resting[i];
@@ -75,6 +82,11 @@ Outcome run(const Scene& sc) {
               static_cast<unsigned long long>(o.counters.tc_elastic),
               static_cast<unsigned long long>(o.counters.rest_starts),
               static_cast<unsigned long long>(o.counters.repairs), o.resting, o.kinetic);
+}
+
+Outcome run(const Scene& sc) {
+  Outcome o;
+  run(sc, o);  // ASSERTs return from the inner function
   return o;
 }
 
