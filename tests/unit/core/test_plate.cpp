@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -214,16 +213,13 @@ TEST(PlateContactSearch, MatchesCertifiedBruteForce) {
   long total_iter = 0;
   double max_gap_at_contact = 0.0;  // max |h(t*)| / tol(t*)
   double max_dt_transversal = 0.0;  // |t* - brute-force root| where |h'(t*)| > 1e-2
-  double search_seconds = 0.0;
   for (int i = 0; i < kCases; ++i) {
     const Generated gen = generate(rng);
     const Case& c = gen.c;
     const Gap gap{c};
     ++count[gen.kind];
-    const auto start = std::chrono::steady_clock::now();
     const PlateSearchResult r =
         plate_contact_search(c.plate, c.g, c.t0, c.z0, c.vz0, c.radius, c.t_max);
-    search_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     total_iter += r.iterations;
     max_iter = std::max(max_iter, r.iterations);
     ASSERT_NE(r.status, PlateSearchStatus::iteration_cap) << "case " << i;
@@ -280,8 +276,8 @@ TEST(PlateContactSearch, MatchesCertifiedBruteForce) {
   std::printf("[plate_contact_search] %d brute-force cases:", kCases);
   for (int k = 0; k < n_kinds; ++k)
     std::printf(" %s %d (%d contacts);", kind_name[k], count[k], contacts[k]);
-  std::printf("\n  iterations mean %.2f max %d; search %.3f us/call\n",
-              static_cast<double>(total_iter) / kCases, max_iter, 1e6 * search_seconds / kCases);
+  std::printf("\n  iterations mean %.2f max %d\n", static_cast<double>(total_iter) / kCases,
+              max_iter);
   std::printf("  max |h(t*)|/tol %.3f; max |t* - t_bruteforce| (transversal) %.2e\n",
               max_gap_at_contact, max_dt_transversal);
   std::printf("  grazing dips beyond noise found %d/%d; tangencies within [-tol/4, tol] reported "
