@@ -8,6 +8,6 @@ $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake git pkg-config \
   libeigen3-dev libsundials-dev petsc-dev libhdf5-dev libgsl-dev libgtest-dev libtomlplusplus-dev \
-  python3 python3-numpy python3-h5py python3-matplotlib python3-scipy \
+  python3 python3-numpy python3-h5py python3-matplotlib python3-scipy python3-pytest \
   > /dev/null
 echo "setup: packages installed"

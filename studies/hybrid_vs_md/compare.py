@@ -69,6 +69,15 @@ def region_stats(z, ref, hyb, lo, hi):
     return rel.mean(), chi, int(ok.sum())
 
 
+def welch(x, y):
+    """Welch's comparison of samples x and y (one row per run, one column per quantity): the
+    difference of the means (y - x), its standard error sqrt(s_x^2/n_x + s_y^2/n_y) and t."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    diff = y.mean(axis=0) - x.mean(axis=0)
+    se = np.sqrt(x.var(axis=0, ddof=1) / len(x) + y.var(axis=0, ddof=1) / len(y))
+    return diff, se, diff / se
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("out")
@@ -195,10 +204,10 @@ def main():
         for r, (r0, r1, rname) in enumerate(((5.0, lo_, f"5 ≤ z < {lo_:g}"), (lo_, hi_, f"{lo_:g} ≤ z < {hi_:g}"),
                                              (hi_, Z_MAX, f"{hi_:g} ≤ z < {Z_MAX:g}"))):
             x, y = region_values("md", r0, r1), region_values(key, r0, r1)
-            se = np.sqrt(x.var(axis=0, ddof=1) / len(x) + y.var(axis=0, ddof=1) / len(y))
+            diff, se, t = welch(x, y)
             mx = x.mean(axis=0)
-            cells = " | ".join(f"{(y.mean(axis=0)[i] - mx[i]) / mx[i]:+.3f} ± {se[i] / abs(mx[i]):.3f}, "
-                               f"t = {(y.mean(axis=0)[i] - mx[i]) / se[i]:+.1f}" for i in range(3))
+            cells = " | ".join(f"{diff[i] / mx[i]:+.3f} ± {se[i] / abs(mx[i]):.3f}, "
+                               f"t = {t[i]:+.1f}" for i in range(3))
             lines.append(f"| {name if r == 0 else ''} | {rname} | {cells} |")
     # The band's fields from each solver (/band): the two populations in the band, their
     # temperature ratio (each run's nu-weighted band average) and the MD's share of the grains.
