@@ -695,10 +695,10 @@ TEST(ProfileSampler, StoredJackknifeValuesGiveErrorsOfSlabAverages) {
 // Each block alone holds too few grains for its own kurtosis (the sample kurtosis of 8 values is
 // bounded and biased), so the error bars are the jackknife of the pooled estimates. Over R = 400
 // replicas the reported errors' root mean square is compared with the replicas' own standard
-// deviation of the pooled T_x, gamma3 and gamma4: the ratio of the two has a statistical error of
-// about 1/sqrt(2 R) = 3.5% from the replicas plus the jackknife's own scatter and small-sample
-// bias; the jackknife variance leans high (Efron & Stein 1981, doi:10.1214/aos/1176345462):
-// measured 1.07-1.12 here. Asserted within [0.85, 1.15].
+// deviation of the pooled T_x, gamma3 and gamma4: the ratio of the two has a statistical error
+// from the replicas' scatter and the errors' own (computed below from their fourth moments), and
+// the jackknife variance leans high, by O(1/nblocks) (Efron & Stein 1981,
+// doi:10.1214/aos/1176345462). Asserted within 4 standard errors of 1, plus 1/nblocks above.
 TEST(ProfileSampler, JackknifeErrorsHoldInSparseSlabs) {
   const int R = 400, nblocks = 20, per_block = 4;
   auto rng = make_rng(4242);
@@ -733,11 +733,34 @@ TEST(ProfileSampler, JackknifeErrorsHoldInSparseSlabs) {
     for (double x : v) q += x * x;
     return std::sqrt(q / static_cast<double>(v.size()));
   };
-  const double r_tx = rms(etx) / sd(tx), r_g3 = rms(eg3) / sd(g3), r_g4 = rms(eg4) / sd(g4);
-  std::printf("sparse slab: error / scatter  Tx %.3f  gamma3 %.3f  gamma4 %.3f\n", r_tx, r_g3, r_g4);
-  for (const double ratio : {r_tx, r_g3, r_g4}) {
-    EXPECT_GT(ratio, 0.85);
-    EXPECT_LT(ratio, 1.15);
+  // Relative standard error of the ratio rms(err) / sd(value) over the R replicas: each of the
+  // two is the square root of a mean of R squares, whose relative error is half that of the mean.
+  auto rel_se_of_root_mean_square = [R](const std::vector<double>& v, bool centre) {
+    double m = 0.0;
+    if (centre) {
+      for (double x : v) m += x;
+      m /= R;
+    }
+    double s2 = 0.0, s4 = 0.0;
+    for (double x : v) {
+      s2 += (x - m) * (x - m);
+      s4 += std::pow(x - m, 4);
+    }
+    s2 /= R;
+    s4 /= R;
+    return 0.5 * std::sqrt((s4 - s2 * s2) / R) / s2;
+  };
+  const std::vector<double>* vals[] = {&tx, &g3, &g4};
+  const std::vector<double>* errs[] = {&etx, &eg3, &eg4};
+  const char* names[] = {"Tx", "gamma3", "gamma4"};
+  for (int k = 0; k < 3; ++k) {
+    const double ratio = rms(*errs[k]) / sd(*vals[k]);
+    const double se = ratio * std::hypot(rel_se_of_root_mean_square(*errs[k], false),
+                                         rel_se_of_root_mean_square(*vals[k], true));
+    std::printf("sparse slab: %s error / scatter %.3f +- %.3f\n", names[k], ratio, se);
+    // 1 within 4 standard errors; above it also the jackknife's upward bias, of order 1/nblocks.
+    EXPECT_GT(ratio, 1.0 - 4.0 * se) << names[k];
+    EXPECT_LT(ratio, 1.0 + 4.0 * se + 1.0 / nblocks) << names[k];
   }
 }
 

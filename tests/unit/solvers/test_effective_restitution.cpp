@@ -48,7 +48,9 @@ TEST(EffectiveRestitution, SmoothGrains) {
 
 // Monte Carlo with core's collide_grains (the rule MD uses): Maxwellian pairs at T and the
 // balance T_rot, weighted by the approach speed. The mean rotational energy change must vanish
-// and the translational loss must give e_eff, within 5 standard errors of the sample mean.
+// and the translational loss must give e_eff, each within 4 standard errors of its ratio
+// estimator (delta method over all samples, the non-approaching ones contributing zeros), plus
+// the quadrature's accuracy (1e-6, as in ConstantBetaClosedForm).
 TEST(EffectiveRestitution, AgreesWithTheMdCollisionRule) {
   CollisionParams c;  // the paper's reference grains: e0 = 0.9 (walton law), mu = 0.5, beta0 = 0.35
   const double T = 20.0;
@@ -56,8 +58,10 @@ TEST(EffectiveRestitution, AgreesWithTheMdCollisionRule) {
   const double Tr = w.rotational_ratio * T, I = c.K / 4.0;
   std::mt19937_64 rng(12345);
   std::normal_distribution<double> N(0.0, 1.0);
-  const int samples = 400000;
-  double sw = 0, s_rot = 0, s_rot2 = 0, s_tr = 0, s_g2 = 0;
+  const int samples = 1600000;
+  // Per-sample sums of a = weight * drot, b = weight, p = weight * dtr, q = weight * vn^2 and
+  // their squares and cross products, for the variances of the ratios a/b and p/q.
+  double sb = 0, sa = 0, saa = 0, sab = 0, sbb = 0, sp = 0, sq = 0, spp = 0, spq = 0, sqq = 0;
   for (int k = 0; k < samples; ++k) {
     Vec3 v1(N(rng), N(rng), N(rng)), v2(N(rng), N(rng), N(rng));
     v1 *= std::sqrt(T);
@@ -73,18 +77,26 @@ TEST(EffectiveRestitution, AgreesWithTheMdCollisionRule) {
     collide_grains(c, n, v1, v2, &w1, &w2);
     const double dtr = 0.5 * (v1.squaredNorm() + v2.squaredNorm()) - etr;
     const double drot = 0.5 * I * (w1.squaredNorm() + w2.squaredNorm()) - erot;
-    sw += weight;
-    s_rot += weight * drot;
-    s_rot2 += weight * drot * drot;
-    s_tr += weight * dtr;
-    s_g2 += weight * vn * vn;
+    const double a = weight * drot, b = weight, p = weight * dtr, q = weight * vn * vn;
+    sa += a, sb += b, saa += a * a, sab += a * b, sbb += b * b;
+    sp += p, sq += q, spp += p * p, spq += p * q, sqq += q * q;
   }
-  const double mean_rot = s_rot / sw;
-  const double sd_rot = std::sqrt(s_rot2 / sw - mean_rot * mean_rot);
-  const double n_eff = 0.5 * samples;  // about half the pairs approach
-  EXPECT_LT(std::abs(mean_rot), 5.0 * sd_rot / std::sqrt(n_eff)) << "rotational energy is not in balance";
-  const double e_mc = std::sqrt(1.0 + 4.0 * (s_tr / sw) / (s_g2 / sw));
-  EXPECT_NEAR(e_mc, w.restitution, 0.01) << "Monte Carlo " << e_mc << ", quadrature " << w.restitution;
+  // Standard error of the ratio r = sum x / sum y of n iid pairs: sd(x - r y) / (sqrt(n) mean y).
+  const auto ratio_se = [n = double(samples)](double sx, double sy, double sxx, double sxy, double syy) {
+    const double r = sx / sy;
+    const double var = (sxx - 2 * r * sxy + r * r * syy) / n - std::pow((sx - r * sy) / n, 2);
+    return std::sqrt(var / n) / (sy / n);
+  };
+  const double mean_rot = sa / sb;
+  const double se_rot = ratio_se(sa, sb, saa, sab, sbb);
+  EXPECT_LT(std::abs(mean_rot), 4.0 * se_rot) << "rotational energy is not in balance";
+  const double ratio = sp / sq, se_ratio = ratio_se(sp, sq, spp, spq, sqq);
+  const double e_mc = std::sqrt(1.0 + 4.0 * ratio);
+  const double se_e = 2.0 * se_ratio / e_mc;  // d e / d ratio = 2 / e
+  EXPECT_NEAR(e_mc, w.restitution, 4.0 * se_e + 1e-6)
+      << "Monte Carlo " << e_mc << " +- " << se_e << ", quadrature " << w.restitution;
+  std::printf("e_eff: Monte Carlo %.5f +- %.5f, quadrature %.5f; rotational balance %.2e +- %.2e\n",
+              e_mc, se_e, w.restitution, mean_rot, se_rot);
   EXPECT_LT(w.restitution, 0.9);  // friction dissipates: e_eff below e0
   EXPECT_GT(w.restitution, 0.4);
 }
