@@ -65,8 +65,9 @@ TEST(MdEquilibrium, ElasticGasUnderGravity) {
   const int samples = 400;
   std::vector<double> z;
   double sx2 = 0, sz2 = 0, sx4 = 0, cnt = 0;
-  std::vector<double> tx_blocks, tz_blocks;
-  double bx = 0, bz = 0, bc = 0;
+  // Per block of 40 snapshots: T_x, T_z, the moments of v_x and the mean excess above z = 20.
+  std::vector<double> tx_blocks, tz_blocks, kurt_blocks, scale_blocks;
+  double bx = 0, bz = 0, bc = 0, b2 = 0, b4 = 0, bex = 0, bn = 0;
   for (int k = 1; k <= samples; ++k) {
     sim.advance_to(200.0 + 20.0 * k);
     for (const auto& g : sim.grains()) {
@@ -78,11 +79,20 @@ TEST(MdEquilibrium, ElasticGasUnderGravity) {
       bx += 0.5 * (g.v.x() * g.v.x() + g.v.y() * g.v.y());
       bz += g.v.z() * g.v.z();
       bc += 1;
+      b2 += g.v.x() * g.v.x() + g.v.y() * g.v.y();
+      b4 += std::pow(g.v.x(), 4) + std::pow(g.v.y(), 4);
+      if (g.r.z() > 20.0) {
+        bex += g.r.z() - 20.0;
+        bn += 1;
+      }
     }
     if (k % 40 == 0) {
       tx_blocks.push_back(bx / bc);
       tz_blocks.push_back(bz / bc);
-      bx = bz = bc = 0;
+      const double m2 = b2 / (2 * bc);
+      kurt_blocks.push_back(b4 / (2 * bc) / (m2 * m2) - 3.0);
+      scale_blocks.push_back(bex / bn);
+      bx = bz = bc = b2 = b4 = bex = bn = 0;
     }
   }
   const double e_end = total_energy(sim);
@@ -104,14 +114,16 @@ TEST(MdEquilibrium, ElasticGasUnderGravity) {
   const double err_t = std::hypot(se(tx_blocks), se(tz_blocks));
   std::printf("T_x %.4f, T_z %.4f, +- %.4f\n", tx, tz, err_t);
   EXPECT_NEAR(tx, tz, 3.0 * err_t);
-  // Maxwellian: kurtosis of v_x is 0; standard error sqrt(24/N_eff) with N_eff the number of
-  // independent samples, at least the 300 grains x 10 blocks.
+  // Maxwellian: kurtosis of v_x is 0. Its error is the standard error of the 10 block values
+  // (blocks of 40 snapshots, 800 time units, far longer than the velocities' correlation time);
+  // 4 of them: Student-t with 9 dof exceeds that with probability 0.003.
   const double kurt = (sx4 / (2 * cnt)) / (tx * tx) - 3.0;
-  std::printf("kurtosis of v_x %.4f\n", kurt);
-  EXPECT_NEAR(kurt, 0.0, 3.0 * std::sqrt(24.0 / 3000.0));
+  std::printf("kurtosis of v_x %.4f +- %.4f\n", kurt, se(kurt_blocks));
+  EXPECT_NEAR(kurt, 0.0, 4.0 * se(kurt_blocks));
   // Barometric law: the density above z = 20 (nu < 0.003, so the hard-sphere correction
   // 4 nu < 1.2%) decays as exp(-z/T). Maximum-likelihood scale height of an exponential
-  // truncated below at z = 20 is the mean excess; its standard error is (scale)/sqrt(N_eff).
+  // truncated below at z = 20 is the mean excess; its error the standard error of the blocks'
+  // mean excesses, 4 of them as above, plus the 1.2% of the correction.
   double excess = 0, n_above = 0;
   for (double x : z) {
     if (x > 20.0) {
@@ -121,7 +133,6 @@ TEST(MdEquilibrium, ElasticGasUnderGravity) {
   }
   const double scale = excess / n_above;
   const double t = (2.0 * tx + tz) / 3.0;
-  const double n_eff = n_above / 40.0;  // 400 snapshots, 10 independent blocks of 40: conservative
-  std::printf("scale height %.3f, T %.3f, +- %.3f\n", scale, t, scale / std::sqrt(n_eff));
-  EXPECT_NEAR(scale, t, 3.0 * scale / std::sqrt(n_eff) + 0.012 * t);
+  std::printf("scale height %.3f, T %.3f, +- %.3f\n", scale, t, se(scale_blocks));
+  EXPECT_NEAR(scale, t, 4.0 * se(scale_blocks) + 0.012 * t);
 }
