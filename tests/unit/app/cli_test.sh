@@ -89,13 +89,16 @@ for k in ("time", "kinetic", "rotational", "potential", "injected", "dissipated"
 area = 64.0
 n = f["/profiles/nu"][()].sum(axis=1) * area / (np.pi / 6)
 assert np.allclose(n, 213, rtol=1e-9), n
-# (z, v) histograms: every grain of every sampled snapshot is counted once per phase unless it
-# is faster than phase_space_vmax (30 sqrt(g sigma)) in that component: 213 grains x 4 cycles.
+# (z, v) histograms: every grain of every sampled snapshot is counted once per phase, in its slab,
+# unless it is faster than phase_space_vmax (30 sqrt(g sigma)) in that component: slab by slab
+# the counts are those of the nu profile (4 cycles), short by at most 1% in all.
 vz, vx = f["/phase_space/vz_counts"][()], f["/phase_space/vx_counts"][()]
 assert vz.shape == (np_, nz, 120) and vx.shape == vz.shape and f["/phase_space/v_edges"].shape == (121,)
+dz = f["/profiles/z"][1] - f["/profiles/z"][0]
+per_slab = np.nan_to_num(f["/profiles/nu"][()]) * area * dz / (np.pi / 6) * 4
 for h in (vz, vx):
-    s = h.sum(axis=(1, 2))
-    assert np.all(s <= 213 * 4) and np.all(s >= 0.99 * 213 * 4), s
+    short = per_slab - h.sum(axis=2)
+    assert np.all(short > -1e-6) and short.sum() <= 0.01 * per_slab.sum(), short
 # Lateral map: 2 x 2 columns of 4 sigma (wanted 3), bands [2, 5, 12, 30]. Per phase the counts
 # sum to the grains within the bands (2 <= z < 30, whole slabs of the nu profile) x 4 sampled cycles.
 edges = f["/lateral/band_edges"][()]
