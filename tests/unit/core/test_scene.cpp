@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "core/errors.hpp"
@@ -315,8 +316,10 @@ TEST(Scene, DerivedFigures) {
   const Scene s = parse_scene(kBase, "s.toml");
   const auto f = derive_figures(s);
   EXPECT_NEAR(f.grains_per_area, 1000.0 / 400.0, 1e-12);
-  EXPECT_NEAR(f.a_max_over_g, 56.9, 1.0);
-  EXPECT_NEAR(f.layer_depth, 2.5 * 0.5235987756 / 0.64, 1e-6);
+  // A (2 pi f)^2 / g with the default grains (165 um) and gravity (9.81 m/s^2), to round-off.
+  const double omega = 2.0 * std::numbers::pi * 169.0;
+  EXPECT_NEAR(f.a_max_over_g, 3.0 * 165e-6 * omega * omega / 9.81, 1e-13 * 56.9);
+  EXPECT_NEAR(f.layer_depth, 2.5 * (std::numbers::pi / 6.0) / 0.64, 1e-12);  // N/area (pi/6) / 0.64
   const std::string report = check_report(s);
   EXPECT_NE(report.find("V_max"), std::string::npos);
   EXPECT_NE(report.find("[grains]"), std::string::npos);
