@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -260,4 +261,107 @@ TEST(Hybrid, LocalCrossCellsCollideOnlyNeighbours) {
     else
       EXPECT_GT(total, 50u);  // about 100 expected (Poisson, sd 10)
   }
+}
+
+// ---- the hand-down's three outcomes and the grains that wait, forced by constructed states ----
+
+namespace {
+
+// MD grains md and DSMC grains ds (all at rest, so nothing collides before the first exchange),
+// ids in that order.
+hybrid::HybridState constructed(const std::vector<Vec3>& md, const std::vector<Vec3>& ds, double vz = 0.0) {
+  hybrid::HybridState s;
+  std::int64_t id = 0;
+  for (const Vec3& r : md) {
+    GrainState g;
+    g.r = r;
+    g.v = Vec3(0.0, 0.0, vz);
+    s.md.grains.push_back(g);
+    s.md.last_collision.push_back(-std::numeric_limits<double>::infinity());
+    s.md.resting.push_back(0);
+    s.md_ids.push_back(id++);
+  }
+  for (const Vec3& r : ds) {
+    GrainState g;
+    g.r = r;
+    g.v = Vec3(0.0, 0.0, vz);
+    s.dsmc.grains.push_back(g);
+    s.dsmc_ids.push_back(id++);
+  }
+  return s;
+}
+
+// Runs to just past the first exchange (all grains fall by far less than a diameter till then).
+hybrid::BandCounters first_exchange(hybrid::Simulation& sim, const hybrid::HybridParams& p) {
+  sim.advance_to(1.5 * p.exchange_interval);
+  const hybrid::BandCounters b = sim.counters().band;
+  EXPECT_EQ(b.exchanges, 1u);
+  return b;
+}
+
+}  // namespace
+
+// A DSMC grain below the band, clear of the MD's grains, goes to the MD where it is.
+TEST(Hybrid, HandDownOfAClearGrain) {
+  HybridCase u;
+  const Vec3 r(5.0, 5.0, 9.0);
+  hybrid::Simulation sim(u.p, constructed({Vec3(2.0, 2.0, 9.0)}, {r}));
+  const hybrid::BandCounters b = first_exchange(sim, u.p);
+  EXPECT_EQ(b.to_md, 1u);
+  EXPECT_EQ(b.displaced, 0u);
+  EXPECT_EQ(b.refused, 0u);
+  EXPECT_EQ(sim.md_grains(), 2u);
+  EXPECT_EQ(sim.grains()[1].r.x(), r.x());
+  EXPECT_EQ(sim.grains()[1].r.y(), r.y());
+}
+
+// Half a diameter beside an MD grain: moved sideways to a clear spot (at most one diameter away,
+// at the same height) and handed down.
+TEST(Hybrid, HandDownOfAnOverlappingGrainIsDisplaced) {
+  HybridCase u;
+  const Vec3 m(5.0, 5.0, 9.0), r(5.5, 5.0, 9.0);
+  hybrid::Simulation sim(u.p, constructed({m}, {r}));
+  const hybrid::BandCounters b = first_exchange(sim, u.p);
+  EXPECT_EQ(b.to_md, 1u);
+  EXPECT_EQ(b.displaced, 1u);
+  EXPECT_EQ(b.refused, 0u);
+  EXPECT_EQ(sim.md_grains(), 2u);
+  const Vec3 a = sim.grains()[0].r, d = sim.grains()[1].r;
+  EXPECT_GE((a - d).norm(), 1.0 - 1e-9) << "the handed-down grain overlaps";
+  EXPECT_LE(std::hypot(d.x() - r.x(), d.y() - r.y()), 1.0 + 1e-12);
+  EXPECT_NEAR(d.z(), a.z(), 1e-12);  // a sideways shift: the same height as its neighbour still
+}
+
+// Every spot within one diameter blocked (grains 0.6 above and below and four at one diameter
+// around, which between them cover every ring of the search): the hand-down is refused and the
+// grain waits in the DSMC, unchanged.
+TEST(Hybrid, HandDownWithNoClearSpotIsRefused) {
+  HybridCase u;
+  const Vec3 r(5.0, 5.0, 9.0);
+  const std::vector<Vec3> cage = {r + Vec3(0, 0, 0.6), r - Vec3(0, 0, 0.6), r + Vec3(1, 0, 0),
+                                  r - Vec3(1, 0, 0),   r + Vec3(0, 1, 0),   r - Vec3(0, 1, 0)};
+  hybrid::Simulation sim(u.p, constructed(cage, {r}));
+  const hybrid::BandCounters b = first_exchange(sim, u.p);
+  EXPECT_EQ(b.to_md, 0u);
+  EXPECT_EQ(b.displaced, 0u);
+  EXPECT_EQ(b.refused, 1u);
+  EXPECT_EQ(sim.dsmc_grains(), 1u);
+  EXPECT_EQ(sim.md_grains(), cage.size());
+  EXPECT_EQ(sim.grains()[cage.size()].r.x(), r.x());
+}
+
+// A DSMC grain resting on the plate (still, so it stays there) is below the band but not taken
+// by the MD: it waits in the DSMC, neither handed down nor refused.
+TEST(Hybrid, GrainsAtRestOnThePlateStayInTheDsmc) {
+  HybridCase u;
+  u.p.md.plate.amplitude = 0.0;
+  u.p.dsmc.plate.amplitude = 0.0;
+  hybrid::HybridState s = constructed({Vec3(2.0, 2.0, 9.0)}, {Vec3(5.0, 5.0, 0.5)});
+  s.dsmc.resting = {1};
+  hybrid::Simulation sim(u.p, std::move(s));
+  const hybrid::BandCounters b = first_exchange(sim, u.p);
+  EXPECT_EQ(b.to_md, 0u);
+  EXPECT_EQ(b.refused, 0u);
+  EXPECT_EQ(sim.dsmc_grains(), 1u);
+  EXPECT_EQ(sim.export_state().dsmc.resting.at(0), 1);
 }
