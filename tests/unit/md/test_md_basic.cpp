@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "md/simulation.hpp"
@@ -147,6 +148,27 @@ TEST(MdBasic, LidReflects) {
   EXPECT_GT(sim.counters().lid_collisions, 5u);
   EXPECT_NEAR(test::total_energy(sim), e0, 1e-11);
   EXPECT_LE(sim.grains()[0].r.z(), 9.5 + 1e-9);
+}
+
+// The TC collapse guard: a collision within tc of either grain's previous one is elastic (and
+// counted); the same collision without a recent one loses (1 - e^2)/4 of v_n^2 (unit masses).
+TEST(MdBasic, TcGuardMakesRecentCollidersElastic) {
+  for (const bool recent : {true, false}) {
+    MDParams p = test::cube_params(10.0, 0.5);
+    p.tc = 1.0;
+    MDState s;
+    s.grains = {grain(4.0, 5.0, 5.0, 1.0, 0.0, 0.0), grain(6.0, 5.0, 5.0, -1.0, 0.0, 0.0)};  // meet at t = 0.5
+    s.last_collision = {recent ? 0.0 : -std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+    Simulation sim(p, s);
+    sim.advance_to(1.0);  // well before they meet again through the periodic sides
+    ASSERT_EQ(sim.counters().grain_collisions, 1u) << recent;
+    EXPECT_EQ(sim.counters().tc_elastic, recent ? 1u : 0u);
+    const double ke = recent ? 1.0 : 1.0 - 0.25 * (1.0 - 0.25) * 4.0;  // v_n = 2: loss (1 - e^2) v_n^2 / 4
+    EXPECT_NEAR(sim.kinetic_energy(), ke, 1e-14) << recent;
+    EXPECT_NEAR(sim.budget().dissipated_grain, 1.0 - ke, 1e-14) << recent;
+    EXPECT_NEAR(sim.grains()[0].v.x(), recent ? -1.0 : -0.5, 1e-14) << recent;
+  }
 }
 
 }  // namespace
