@@ -9,3 +9,9 @@ add_test(NAME studies_smoke
   COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/studies_smoke.sh)
 set_tests_properties(studies_smoke PROPERTIES LABELS unit TIMEOUT 600)
+
+# Every command-line message, the default output name and --stop-after.
+add_test(NAME cli_messages
+  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_messages_test.sh)
+set_tests_properties(cli_messages PROPERTIES LABELS unit TIMEOUT 120)
