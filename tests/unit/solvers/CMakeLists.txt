@@ -7,6 +7,9 @@ shaker_unit_test(test_solvers SOURCES
   test_backends.cpp
   test_hydro_run.cpp
   LIBS shaker::solvers)
+# Which backends this build has: tests needing a missing one skip (require_backend.hpp).
+target_compile_definitions(test_solvers PRIVATE SHAKER_BUILT_KINSOL=$<BOOL:${SHAKER_WITH_SUNDIALS}>
+                                                SHAKER_BUILT_SNES=$<BOOL:${SHAKER_WITH_PETSC}>)
 
 # PETSc starts MPI; Debian's OpenMPI refuses to run as root (as CI does) without these. The
 # library also sets them before PetscInitialize when they are unset.

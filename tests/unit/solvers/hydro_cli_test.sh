@@ -36,7 +36,12 @@ grep -q '^\[hydro\]' "$dir/check.txt" || { echo "FAIL: resolved scene lacks [hyd
 
 for backend in kinsol snes; do
   "$SHAKER" run "$dir/h.toml" -o "$dir/$backend.h5" --set hydro.backend=$backend 2> "$dir/$backend.err"
-  check "run hydro on $backend" 0 $?
+  status=$?
+  if [ $status -eq 2 ] && grep -q "hydro.backend: not part of this build" "$dir/$backend.err"; then
+    echo "skip: $backend is not part of this build"  # configured without it: skip, not fail
+    continue
+  fi
+  check "run hydro on $backend" 0 $status
   [ -f "$dir/$backend.h5" ] || { echo "FAIL: no output for $backend"; fail=1; }
   grep -q "hydro: converged" "$dir/$backend.err" || { echo "FAIL: no summary line for $backend"; cat "$dir/$backend.err"; fail=1; }
 done

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "require_backend.hpp"
 #include "solvers/steady_model.hpp"
 #include "solvers/steady_solve.hpp"
 
@@ -76,12 +77,25 @@ double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-TEST(Backends, BothAreBuilt) {
-  EXPECT_TRUE(backend_available(BackendKind::kinsol));
-  EXPECT_TRUE(backend_available(BackendKind::snes));
+// What the build was configured with (tests/unit/solvers/CMakeLists.txt) is what is available;
+// a backend left out is refused with a message naming it and the option.
+TEST(Backends, AvailableAsConfigured) {
+  EXPECT_EQ(backend_available(BackendKind::kinsol), SHAKER_BUILT_KINSOL != 0);
+  EXPECT_EQ(backend_available(BackendKind::snes), SHAKER_BUILT_SNES != 0);
+  for (BackendKind b : {BackendKind::kinsol, BackendKind::snes}) {
+    if (backend_available(b)) continue;
+    try {
+      make_backend(b);
+      ADD_FAILURE() << to_string(b) << " made though not built";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(to_string(b)), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("SHAKER_WITH_"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Backends, AgreeOnEveryTestProblem) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol, BackendKind::snes);
   for (const Case& c : cases()) {
     std::vector<double> uk, us, ug;
     const SolveRecord rk = solve_column(c.p, settings(BackendKind::kinsol), uk);
@@ -106,6 +120,7 @@ TEST(Backends, AgreeOnEveryTestProblem) {
 }
 
 TEST(Backends, AgreeWithTheTopAtTheLid) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol, BackendKind::snes);
   ModelParams p;
   p.closure.restitution = 0.75;
   p.mass = 0.67;
@@ -136,6 +151,7 @@ TEST(Backends, BadSettingsGiveAClearErrorWithTheHistory) {
   s.continuation = ContinuationKind::none;
   s.pseudo_transient = false;
   for (BackendKind b : {BackendKind::kinsol, BackendKind::snes}) {
+    if (!backend_available(b)) continue;  // a build without it (AvailableAsConfigured)
     s.backend = b;
     std::vector<double> u;
     try {
@@ -153,6 +169,7 @@ TEST(Backends, BadSettingsGiveAClearErrorWithTheHistory) {
 }
 
 TEST(Backends, UnreachableToleranceFailsInsteadOfHanging) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::snes);
   ModelParams p = cases()[0].p;
   StrategySettings s = settings(BackendKind::snes);
   s.newton.tolerance = 1e-300;  // below round-off
@@ -164,6 +181,7 @@ TEST(Backends, UnreachableToleranceFailsInsteadOfHanging) {
 }
 
 TEST(Backends, ContinuationAndPseudoTransientReachTheSameSolution) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol, BackendKind::snes);
   // A dense, strongly inelastic bed: each strategy alone must find the Newton solution.
   ModelParams p = cases()[2].p;
   p.closure.restitution = 0.5;
@@ -187,4 +205,87 @@ TEST(Backends, ContinuationAndPseudoTransientReachTheSameSolution) {
   const SolveRecord r = solve_column(p, s, u);
   EXPECT_EQ(r.stage, "pseudo-transient");
   EXPECT_LE(max_diff(u, ref), 1e-7);
+}
+
+// ---- the strategy's failure branches: each stage that gives up says how, and the lid search ----
+
+namespace {
+
+// The dense, strongly inelastic bed with Newton limited to one iteration per solve: every stage
+// fails; the settings decide where each gives up (a tolerance below round-off fails every solve).
+std::string every_stage_fails(double tolerance, int continuation_solves, int pseudo_steps) {
+  ModelParams p = cases()[2].p;
+  p.closure.restitution = 0.5;
+  StrategySettings s = settings(BackendKind::kinsol);
+  s.newton.max_iterations = 1;
+  s.newton.tolerance = tolerance;
+  s.max_continuation_solves = continuation_solves;
+  s.max_pseudo_steps = pseudo_steps;
+  std::vector<double> u;
+  try {
+    solve_column(p, s, u);
+  } catch (const SolverError& e) {
+    EXPECT_FALSE(e.record().converged);
+    EXPECT_EQ(e.record().stage_names.front(), "newton");
+    return e.what();
+  }
+  ADD_FAILURE() << "converged with one Newton iteration per solve";
+  return "";
+}
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(Strategy, EveryStageReportsItsLimit) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
+  // No solve converges: the restitution steps halve 5 times, the light column fails at once,
+  // and the pseudo-transient stage runs out of its 5 steps.
+  std::string m = every_stage_fails(1e-300, 5, 5);
+  EXPECT_TRUE(has(m, "continuation in restitution: failed: solve limit reached at e = 1.0")) << m;
+  EXPECT_TRUE(has(m, "continuation in mass: failed: even the light column does not converge")) << m;
+  EXPECT_TRUE(has(m, "pseudo-transient: failed: 5 pseudo time steps (hydro.max_pseudo_steps)")) << m;
+  // Enough solves for the restitution step to halve below 1e-4 (1 - e) (14 halvings).
+  m = every_stage_fails(1e-300, 80, 5);
+  EXPECT_TRUE(has(m, "continuation in restitution: failed at e = ")) << m;
+  EXPECT_TRUE(has(m, "(step too small; ")) << m;
+  // A reachable tolerance: the light columns converge, the heavier ones do not within 10 solves.
+  m = every_stage_fails(1e-12, 10, 5);
+  EXPECT_TRUE(has(m, "continuation in mass: failed: solve limit reached at mass ")) << m;
+}
+
+TEST(Strategy, LidSearchFailuresAndTheOpenTop) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
+  ModelParams p;
+  p.closure.restitution = 0.75;
+  p.mass = 0.67;
+  p.bottom_temperature = 30.0;
+  p.z_bottom = 35.0;
+  p.points = 200;
+  const StrategySettings ok = settings(BackendKind::kinsol);
+  EXPECT_THROW(solve_to_lid(p, 35.0, ok), std::invalid_argument);  // top not above the bottom
+  // An inner failure names the lid search it happened in.
+  StrategySettings bad = ok;
+  bad.newton.max_iterations = 1;
+  bad.continuation = ContinuationKind::none;
+  bad.pseudo_transient = false;
+  try {
+    solve_to_lid(p, 300.0, bad);
+    ADD_FAILURE() << "converged with one Newton iteration";
+  } catch (const SolverError& e) {
+    EXPECT_TRUE(has(e.what(), "(while placing the top at z_top = 300")) << e.what();
+    EXPECT_GE(e.record().lid_iterations, 1);
+  }
+  // A lid far above anything the column reaches: the top stays at the smallest load, not at the lid.
+  const LidSolution open = solve_to_lid(p, 1e7, ok);
+  EXPECT_FALSE(open.at_lid);
+  EXPECT_LT(SteadyModel(open.params).top_height(open.u), 1e7);
+  EXPECT_NEAR(open.params.top_load, 1e-12 * p.mass, 1e-12 * 1e-12 * p.mass);
+  // A lid a hair above the bottom of a hot column: no load can hold the column down.
+  try {
+    solve_to_lid(p, 35.001, ok);
+    ADD_FAILURE() << "placed the top 0.001 above the bottom";
+  } catch (const SolverError& e) {
+    EXPECT_TRUE(has(e.what(), "cannot place the top at z_top")) << e.what();
+  }
 }

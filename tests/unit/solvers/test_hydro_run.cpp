@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "core/hdf5_file.hpp"
 #include "core/scene.hpp"
+#include "require_backend.hpp"
 #include "solvers/hydro_run.hpp"
 
 using namespace shaker;
@@ -146,6 +147,7 @@ TEST(HydroScene, RelativePathsAreRelativeToTheSceneFile) {
 }
 
 TEST(HydroRun, WritesTheProfilesAndTheConvergenceRecord) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
   const fs::path dir = temp_dir();
   const std::string md = write_particle_run(dir);
   const Scene s = parse_scene(kScene, "s.toml",
@@ -175,7 +177,25 @@ TEST(HydroRun, WritesTheProfilesAndTheConvergenceRecord) {
   fs::remove_all(dir);
 }
 
+// A backend this build lacks is a bad input naming hydro.backend, before any solving (nothing
+// to check in a build with both).
+TEST(HydroRun, ABackendNotBuiltIsAnInputError) {
+  for (const char* name : {"kinsol", "snes"}) {
+    const Scene s = parse_scene(kScene, "s.toml", {{"hydro.backend", name}});
+    if (backend_available(hydro_setup(s).strategy.backend)) continue;
+    const fs::path dir = temp_dir();
+    try {
+      run_hydro(s, {(dir / "x.h5").string(), true, true});
+      ADD_FAILURE() << name << " ran though not built";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.diagnostics().at(0).key, "hydro.backend") << e.what();
+    }
+    fs::remove_all(dir);
+  }
+}
+
 TEST(HydroRun, AFailedSolveLeavesNoFile) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
   const fs::path dir = temp_dir();
   const std::string out = (dir / "fail.h5").string();
   const Scene s = parse_scene(kScene, "s.toml",
@@ -187,6 +207,7 @@ TEST(HydroRun, AFailedSolveLeavesNoFile) {
 }
 
 TEST(HydroRun, ClosePackingIsReportedNotWritten) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
   const fs::path dir = temp_dir();
   const std::string out = (dir / "dense.h5").string();
   // A cold, heavy column with the Carnahan-Starling g0 would need nu > 0.64 at the bottom.

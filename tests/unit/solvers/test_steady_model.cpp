@@ -20,6 +20,7 @@
 #include <numbers>
 
 #include "solvers/closures.hpp"
+#include "require_backend.hpp"
 #include "solvers/steady_model.hpp"
 #include "solvers/steady_solve.hpp"
 
@@ -78,6 +79,7 @@ void expect_second_order(ModelParams p, ExactT exact_T, ExactZ exact_z, bool che
 }  // namespace
 
 TEST(SteadyModelExact, ConductionOnly) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
   ModelParams p;
   p.closure.kind = ClosureKind::garzo_dufty;
   p.closure.theory = KineticTheory::boltzmann;
@@ -97,6 +99,7 @@ TEST(SteadyModelExact, ConductionOnly) {
 }
 
 TEST(SteadyModelExact, LinearRiseWithDensityGradientFlux) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
   ModelParams p;
   p.closure.kind = ClosureKind::garzo_dufty;
   p.closure.theory = KineticTheory::boltzmann;
@@ -122,6 +125,7 @@ TEST(SteadyModelExact, LinearRiseWithDensityGradientFlux) {
 }
 
 TEST(SteadyModelExact, ElasticBarometricCarnahanStarling) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
   ModelParams p;
   p.closure.kind = ClosureKind::garzo_dufty;
   p.closure.theory = KineticTheory::enskog;
@@ -178,6 +182,7 @@ TEST(SteadyModel, ColouredJacobianMatchesColumnByColumnDifferences) {
 }
 
 TEST(SteadyModel, EnergyBalanceHoldsExactly) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
   // The scheme is conservative: the flux entering at z0 equals the dissipation summed over the
   // cells' masses (the top flux is zero).
   ModelParams p;
@@ -207,6 +212,7 @@ TEST(SteadyModel, EnergyBalanceHoldsExactly) {
 // column, so the default tolerance is reachable everywhere (before the diagonal scaling, 2000
 // nodes already stalled above 1e-10).
 TEST(SteadyModel, DefaultToleranceIsReachableOnAnyGrid) {
+  SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
   ModelParams p;
   p.closure.restitution = 0.6;
   p.mass = 0.67;
