@@ -194,6 +194,8 @@ TEST(Plate, Kinematics) {
   Plate p{3.0, 4.36};
   for (double t : {0.0, 0.1, 1.234, 77.7}) {
     EXPECT_DOUBLE_EQ(p.z(t), 3.0 * std::sin(4.36 * t));
+    // Central differences: truncation dt^2/6 times the third (fourth) derivative of z, below
+    // 2e-10, plus round-off eps |z| / dt (eps |v| / dt), below 3e-9: the tolerances hold both.
     const double dt = 1e-6;
     EXPECT_NEAR(p.vz(t), (p.z(t + dt) - p.z(t - dt)) / (2 * dt), 1e-7);
     EXPECT_NEAR(p.az(t), (p.vz(t + dt) - p.vz(t - dt)) / (2 * dt), 1e-6);

@@ -161,6 +161,8 @@ TEST(DsmcFlight, RestingGrainDepartsAtTheRightPhase) {
   fly_bed(c, p, nullptr, t_dep * 0.999, t_dep + 1e-3, t);
   EXPECT_EQ(p.resting, 0);
   // Free since t_dep with v = A omega cos(omega t_dep).
+  // (Tolerances: the departure time is found to 1e-12, above; times the plate's acceleration and
+  // velocity, well below 1e-8.)
   const double v0 = A * omega * std::cos(omega * t_dep), tau = 1e-3;
   EXPECT_NEAR(p.v.z(), v0 - tau, 1e-8);
   EXPECT_NEAR(p.r.z(), c.plate.z(t_dep) + 0.5 + v0 * tau - 0.5 * tau * tau, 1e-8);

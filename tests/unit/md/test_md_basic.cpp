@@ -66,6 +66,7 @@ TEST(MdBasic, GravityCancelsInPairPrediction) {
   EXPECT_EQ(sim.counters().grain_collisions, 0u);
   sim.advance_to(2.0 + 1e-9);
   EXPECT_EQ(sim.counters().grain_collisions, 1u);
+  // The stop lies 1e-9 after the impact at v_z = 1: the height is off by 1e-9 (tolerance 10 times).
   EXPECT_NEAR(sim.grains()[0].r.z(), 50.0 + 3.0 * 2.0 - 2.0, 1e-8);
 }
 

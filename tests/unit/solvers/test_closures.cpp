@@ -91,7 +91,8 @@ TEST(Closures, ContactValues) {
   const ClosureParams cs = params(ClosureKind::garzo_dufty, G0Kind::carnahan_starling, 0.9);
   ClosureParams dv = params(ClosureKind::garzo_dufty, G0Kind::diverging, 0.9);
   EXPECT_NEAR(contact_value(cs, 0.3), (1 - 0.15) / std::pow(0.7, 3), 1e-15);
-  // Same first virial coefficient 5/2.
+  // Same first virial coefficient 5/2 (a forward difference at 1e-6: truncation of order 1e-6
+  // times half the second derivative of g0, round-off 1e-16 / 1e-6; 1e-5 covers both).
   EXPECT_NEAR((contact_value(dv, 1e-6) - 1.0) / 1e-6, 2.5, 1e-5);
   EXPECT_NEAR((contact_value(cs, 1e-6) - 1.0) / 1e-6, 2.5, 1e-5);
   EXPECT_GT(contact_value(dv, 0.6399), 1e4);

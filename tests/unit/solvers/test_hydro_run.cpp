@@ -163,6 +163,8 @@ TEST(HydroRun, WritesTheProfilesAndTheConvergenceRecord) {
   EXPECT_EQ(dims[0], 1u);
   EXPECT_EQ(dims[1], 120u);
   EXPECT_NEAR(z.front(), 35.0, 1e-12);
+  // The lid search stops at |ln(height / span)| <= 2 N^2 tol (N = 120, tol = 1e-12: 2.9e-8), so
+  // within 7.6e-6 sigma of the lid over the 265 sigma span.
   EXPECT_NEAR(z.back(), 300.0, 1e-5);
   EXPECT_NEAR(T.front(), 13.5, 1e-9);  // the file's T at z0 = 35
   for (double x : nu) EXPECT_TRUE(std::isfinite(x) && x > 0);

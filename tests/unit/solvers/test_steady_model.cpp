@@ -121,6 +121,8 @@ TEST(SteadyModelExact, LinearRiseWithDensityGradientFlux) {
   const Profile pr = SteadyModel(p).profile(solve(p));
   const std::size_t k = pr.z.size() - 1;
   const double slope = (pr.T[k] - pr.T[0]) / (pr.z[k] - pr.z[0]);
+  // 1e-4: the scheme's second-order error at N = 320 (whose size the order test above prints),
+  // with a margin; a first-order error would exceed it.
   EXPECT_NEAR(slope / s, 1.0, 1e-4) << "mean slope " << slope << " against mu*/(kappa*-mu*) = " << s;
 }
 
