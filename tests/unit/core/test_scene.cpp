@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "core/scene.hpp"
 #include "core/scene_check.hpp"
+#include "core/scene_table.hpp"
 
 using namespace shaker;
 
@@ -46,6 +47,12 @@ std::vector<Diagnostic> errors_of(const std::string& text, const std::vector<Ove
   return {};
 }
 
+// A round trip compared field by field over every row of the settings table (comparing to_toml
+// with itself would pass a key dropped at its default).
+void expect_same_settings(const Scene& want, const Scene& got) {
+  for (const Setting& row : scene_settings()) EXPECT_EQ(row.get(got), row.get(want)) << row.name();
+}
+
 }  // namespace
 
 TEST(Scene, BaseIsValidAndTyped) {
@@ -67,7 +74,7 @@ TEST(Scene, EmptyFileTakesDefaults) {
 TEST(Scene, ResolvedSceneIsValid) {
   const Scene s = parse_scene(kBase, "s.toml");
   const Scene s2 = parse_scene(to_toml(s), "resolved.toml");  // cross-key checks pass again
-  EXPECT_EQ(s2.grains.count, s.grains.count);
+  expect_same_settings(s, s2);
 }
 
 struct BadCase {
@@ -168,7 +175,7 @@ TEST(Scene, LateralMapKeys) {
   const std::string toml = to_toml(t);
   EXPECT_NE(toml.find("lateral_column_width = 20"), std::string::npos) << toml;
   EXPECT_NE(toml.find("lateral_bands = [-3.0, 0.5, 40.0]"), std::string::npos) << toml;
-  EXPECT_EQ(to_toml(parse_scene(toml, "resolved.toml")), toml);
+  expect_same_settings(t, parse_scene(toml, "resolved.toml"));
   EXPECT_NE(to_toml(narrow).find("lateral_column_width = 8"), std::string::npos);
 }
 
@@ -180,7 +187,7 @@ TEST(Scene, HybridBandRules) {
   EXPECT_DOUBLE_EQ(ok.hybrid.band_top, 45.0);
   EXPECT_DOUBLE_EQ(ok.hybrid.exchange_interval, 0.1);
   EXPECT_DOUBLE_EQ(ok.hybrid.cross_cell_width, 10.0);
-  EXPECT_EQ(to_toml(parse_scene(to_toml(ok), "resolved.toml")), to_toml(ok));
+  expect_same_settings(ok, parse_scene(to_toml(ok), "resolved.toml"));
   EXPECT_TRUE(errors_of(kBase, {{"hybrid.band_top", "20"}}).empty());  // mode md: not checked
   auto first = [](const std::vector<Diagnostic>& d) { return d.empty() ? Diagnostic{} : d.front(); };
   const Override hyb{"scene.mode", "\"hybrid\""};
@@ -294,7 +301,7 @@ TEST(Scene, DsmcRules) {
   EXPECT_DOUBLE_EQ(s.dsmc.cell_width, 5.0);
   EXPECT_DOUBLE_EQ(s.dsmc.weight, 1.0);
   const Scene s2 = parse_scene(to_toml(s), "resolved.toml");
-  EXPECT_EQ(to_toml(s2), to_toml(s));
+  expect_same_settings(s, s2);
   EXPECT_EQ(s2.dsmc.collision, DsmcSection::Collision::enskog);
   auto one = [&](const char* key, const char* value, const char* text) {
     auto o = dsmc;
