@@ -905,7 +905,7 @@ class EngineT final : public FullEngine {
   // ------------------------------------------------ plate, resting mode (vibrated bed only)
   // The plate's work is booked on its own, as the impulse times the plate's velocity at the
   // impact (as the DSMC's plate_work), and the loss from the rule: the budget then closes only if
-  // the grain's lab-frame energy change really is work minus loss (docs/physics.md, the budget).
+  // the grain's lab-frame energy change really is work minus loss (docs/physics.md §6).
   void plate_impact(int i, double t) {
     sync(i, t);
     Body& b = body_[i];
@@ -942,7 +942,10 @@ class EngineT final : public FullEngine {
       } else {
         out = collide_plate(p_.collision, vp, v, nullptr);
       }
-      if (impulse_error_ != 0.0) v = Vec3(b.vx, b.vy, b.vz) + (1.0 + impulse_error_) * (v - Vec3(b.vx, b.vy, b.vz));
+      if (impulse_error_ != 0.0) {  // test hook: a wrong impulse, the rule's loss still booked
+        const Vec3 v0(b.vx, b.vy, b.vz);
+        v = v0 + (1.0 + impulse_error_) * (v - v0);
+      }
       b.vx = v.x();
       b.vy = v.y();
       b.vz = v.z();
@@ -957,6 +960,7 @@ class EngineT final : public FullEngine {
     state_.budget.dissipated_plate += loss;
     state_.budget.injected += work;
   }
+
   // Grain i (synchronised at t) starts riding with the plate at height c above it.
   void start_resting(int i, double t, double c) {
     Body& b = body_[i];

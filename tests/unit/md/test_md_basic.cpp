@@ -158,7 +158,8 @@ TEST(MdBasic, TcGuardMakesRecentCollidersElastic) {
     MDParams p = test::cube_params(10.0, 0.5);
     p.tc = 1.0;
     MDState s;
-    s.grains = {grain(4.0, 5.0, 5.0, 1.0, 0.0, 0.0), grain(6.0, 5.0, 5.0, -1.0, 0.0, 0.0)};  // meet at t = 0.5
+    // Head-on at unit speed, a gap of one diameter: they meet at t = 0.5.
+    s.grains = {grain(4.0, 5.0, 5.0, 1.0, 0.0, 0.0), grain(6.0, 5.0, 5.0, -1.0, 0.0, 0.0)};
     s.last_collision = {recent ? 0.0 : -std::numeric_limits<double>::infinity(),
                         -std::numeric_limits<double>::infinity()};
     Simulation sim(p, s);
