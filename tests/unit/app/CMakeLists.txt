@@ -21,3 +21,9 @@ add_test(NAME io_end_to_end
   COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/io_test.sh)
 set_tests_properties(io_end_to_end PROPERTIES LABELS unit TIMEOUT 300)
+
+# Every command-line message, the default output name and --stop-after.
+add_test(NAME cli_messages
+  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_messages_test.sh)
+set_tests_properties(cli_messages PROPERTIES LABELS unit TIMEOUT 120)

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "core/errors.hpp"
 #include "core/scene.hpp"
 #include "core/scene_check.hpp"
+#include "core/scene_table.hpp"
 
 using namespace shaker;
 
@@ -45,6 +47,12 @@ std::vector<Diagnostic> errors_of(const std::string& text, const std::vector<Ove
   return {};
 }
 
+// A round trip compared field by field over every row of the settings table (comparing to_toml
+// with itself would pass a key dropped at its default).
+void expect_same_settings(const Scene& want, const Scene& got) {
+  for (const Setting& row : scene_settings()) EXPECT_EQ(row.get(got), row.get(want)) << row.name();
+}
+
 }  // namespace
 
 TEST(Scene, BaseIsValidAndTyped) {
@@ -66,7 +74,7 @@ TEST(Scene, EmptyFileTakesDefaults) {
 TEST(Scene, ResolvedSceneIsValid) {
   const Scene s = parse_scene(kBase, "s.toml");
   const Scene s2 = parse_scene(to_toml(s), "resolved.toml");  // cross-key checks pass again
-  EXPECT_EQ(s2.grains.count, s.grains.count);
+  expect_same_settings(s, s2);
 }
 
 struct BadCase {
@@ -167,7 +175,7 @@ TEST(Scene, LateralMapKeys) {
   const std::string toml = to_toml(t);
   EXPECT_NE(toml.find("lateral_column_width = 20"), std::string::npos) << toml;
   EXPECT_NE(toml.find("lateral_bands = [-3.0, 0.5, 40.0]"), std::string::npos) << toml;
-  EXPECT_EQ(to_toml(parse_scene(toml, "resolved.toml")), toml);
+  expect_same_settings(t, parse_scene(toml, "resolved.toml"));
   EXPECT_NE(to_toml(narrow).find("lateral_column_width = 8"), std::string::npos);
 }
 
@@ -179,7 +187,7 @@ TEST(Scene, HybridBandRules) {
   EXPECT_DOUBLE_EQ(ok.hybrid.band_top, 45.0);
   EXPECT_DOUBLE_EQ(ok.hybrid.exchange_interval, 0.1);
   EXPECT_DOUBLE_EQ(ok.hybrid.cross_cell_width, 10.0);
-  EXPECT_EQ(to_toml(parse_scene(to_toml(ok), "resolved.toml")), to_toml(ok));
+  expect_same_settings(ok, parse_scene(to_toml(ok), "resolved.toml"));
   EXPECT_TRUE(errors_of(kBase, {{"hybrid.band_top", "20"}}).empty());  // mode md: not checked
   auto first = [](const std::vector<Diagnostic>& d) { return d.empty() ? Diagnostic{} : d.front(); };
   const Override hyb{"scene.mode", "\"hybrid\""}, manual{"hybrid.band", "\"manual\""};
@@ -307,7 +315,7 @@ TEST(Scene, DsmcRules) {
   EXPECT_DOUBLE_EQ(s.dsmc.cell_width, 5.0);
   EXPECT_DOUBLE_EQ(s.dsmc.weight, 1.0);
   const Scene s2 = parse_scene(to_toml(s), "resolved.toml");
-  EXPECT_EQ(to_toml(s2), to_toml(s));
+  expect_same_settings(s, s2);
   EXPECT_EQ(s2.dsmc.collision, DsmcSection::Collision::enskog);
   auto one = [&](const char* key, const char* value, const char* text) {
     auto o = dsmc;
@@ -329,8 +337,10 @@ TEST(Scene, DerivedFigures) {
   const Scene s = parse_scene(kBase, "s.toml");
   const auto f = derive_figures(s);
   EXPECT_NEAR(f.grains_per_area, 1000.0 / 400.0, 1e-12);
-  EXPECT_NEAR(f.a_max_over_g, 56.9, 1.0);
-  EXPECT_NEAR(f.layer_depth, 2.5 * 0.5235987756 / 0.64, 1e-6);
+  // A (2 pi f)^2 / g with the default grains (165 um) and gravity (9.81 m/s^2), to round-off.
+  const double omega = 2.0 * std::numbers::pi * 169.0;
+  EXPECT_NEAR(f.a_max_over_g, 3.0 * 165e-6 * omega * omega / 9.81, 1e-13 * 56.9);
+  EXPECT_NEAR(f.layer_depth, 2.5 * (std::numbers::pi / 6.0) / 0.64, 1e-12);  // N/area (pi/6) / 0.64
   const std::string report = check_report(s);
   EXPECT_NE(report.find("V_max"), std::string::npos);
   EXPECT_NE(report.find("[grains]"), std::string::npos);
