@@ -146,7 +146,7 @@ int cli_main(const std::vector<std::string>& argv) {
     opt.output = a.output;
     return resume_run(a.input, opt);
   } catch (const InputError& e) {
-    for (const auto& d : e.diagnostics()) std::cerr << d.format() << "\n";
+    std::cerr << e.report() << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory\n";

@@ -13,28 +13,44 @@ std::string Diagnostic::format() const {
 }
 
 void Diagnostics::add(std::string file, std::string key, std::string what) {
+  keys_.insert(key);
+  if (items_.size() >= kMaxDiagnostics) {
+    ++dropped_;
+    return;
+  }
   items_.push_back({std::move(file), std::move(key), std::move(what)});
 }
 
-std::string Diagnostics::format() const {
-  std::string s;
-  for (const auto& d : items_) s += d.format() + "\n";
-  return s;
+bool Diagnostics::has_key(const std::string& key) const {
+  if (keys_.count(key)) return true;
+  // A whole section refused ("box = 3") refuses each of its keys.
+  const auto dot = key.find('.');
+  return dot != std::string::npos && keys_.count(key.substr(0, dot));
 }
 
-void Diagnostics::raise() const { throw InputError(items_); }
-
-static std::string join_messages(const std::vector<Diagnostic>& d) {
+static std::string join_messages(const std::vector<Diagnostic>& d, std::size_t dropped) {
   std::string s;
   for (const auto& x : d) {
     if (!s.empty()) s += '\n';
     s += x.format();
   }
+  if (dropped > 0) {
+    if (!s.empty()) s += '\n';
+    s += "error: " + (d.empty() ? std::string("input") : d.back().file) + ": " + std::to_string(dropped) +
+         " more problem" + (dropped == 1 ? "" : "s") + " not shown (the first " + std::to_string(d.size()) +
+         " are above)";
+  }
   return s;
 }
 
-InputError::InputError(std::vector<Diagnostic> diags)
-    : std::runtime_error(join_messages(diags)), diags_(std::move(diags)) {}
+std::string Diagnostics::format() const { return items_.empty() ? "" : join_messages(items_, dropped_) + "\n"; }
+
+void Diagnostics::raise() const { throw InputError(items_, dropped_); }
+
+InputError::InputError(std::vector<Diagnostic> diags, std::size_t dropped)
+    : std::runtime_error(join_messages(diags, dropped)), diags_(std::move(diags)), dropped_(dropped) {}
+
+std::string InputError::report() const { return what(); }
 
 InputError::InputError(std::string file, std::string key, std::string what)
     : InputError(std::vector<Diagnostic>{{std::move(file), std::move(key), std::move(what)}}) {}

@@ -1,6 +1,8 @@
 // Input errors that name where they are: file, key, what is wrong, the value given and what is
-// allowed. Collected so that every problem of a scene is reported at once (exit status 2).
+// allowed. Collected so that every problem of a scene is reported at once (exit status 2), at
+// most a screenful of them: the rest are counted, not kept.
 #pragma once
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,27 +16,39 @@ struct Diagnostic {
   std::string format() const;  // "error: FILE: KEY: WHAT"
 };
 
+// Problems kept in full; a file of 10^6 bad keys must not print 10^6 lines.
+inline constexpr std::size_t kMaxDiagnostics = 20;
+
 class Diagnostics {
  public:
   void add(std::string file, std::string key, std::string what);
   bool empty() const { return items_.empty(); }
-  const std::vector<Diagnostic>& items() const { return items_; }
-  std::string format() const;  // one line per problem
+  const std::vector<Diagnostic>& items() const { return items_; }  // the first kMaxDiagnostics
+  std::size_t dropped() const { return dropped_; }                 // problems past those
+  // True when a problem was reported for this dotted key (or its section, for "sec.key").
+  bool has_key(const std::string& key) const;
+  std::string format() const;  // one line per problem, then the count of the rest
   [[noreturn]] void raise() const;
 
  private:
   std::vector<Diagnostic> items_;
+  std::set<std::string> keys_;  // every key reported, kept or dropped
+  std::size_t dropped_ = 0;
 };
 
 // Invalid input: scene, option or file. The CLI maps it to exit status 2.
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(std::vector<Diagnostic> diags);
+  explicit InputError(std::vector<Diagnostic> diags, std::size_t dropped = 0);
   InputError(std::string file, std::string key, std::string what);
   const std::vector<Diagnostic>& diagnostics() const { return diags_; }
+  std::size_t dropped() const { return dropped_; }  // further problems, not kept
+  // The diagnostics, one "error: FILE: KEY: WHAT" line each, then "error: N more ..." if any.
+  std::string report() const;
 
  private:
   std::vector<Diagnostic> diags_;
+  std::size_t dropped_ = 0;
 };
 
 // Levenshtein distance, for "did you mean" suggestions.

@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -38,6 +39,17 @@ Override parse_override(const std::string& text) {
 namespace {
 
 toml::table parse_toml(const std::string& toml_text, const std::string& file) {
+  using scene_detail::kMaxNesting;
+  using scene_detail::kMaxSceneBytes;
+  if (toml_text.size() > kMaxSceneBytes) {
+    throw InputError(file, "", "scene too large (given " + std::to_string(toml_text.size()) + " bytes, allowed at most " +
+                                   std::to_string(kMaxSceneBytes) + ")");
+  }
+  if (const std::size_t depth = scene_detail::toml_nesting_depth(toml_text); depth > kMaxNesting) {
+    throw InputError(file, "", "tables, keys or arrays nested too deep (given " + std::to_string(depth) +
+                                   " levels, allowed at most " + std::to_string(kMaxNesting) +
+                                   "; a scene needs 2: [section] key = [values])");
+  }
   try {
     return toml::parse(toml_text, file);
   } catch (const toml::parse_error& e) {
@@ -71,12 +83,29 @@ Scene parse_scene_settings(const std::string& toml_text, const std::string& file
 }
 
 Scene load_scene(const std::string& path, const std::vector<Override>& overrides) {
+  // Only a regular file: a directory would read as empty (the default scene), a FIFO or a device
+  // would block or never end.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw InputError(path, "", "cannot open the scene file (missing or unreadable)");
+  if (!fs::is_regular_file(st)) {
+    const char* kind = fs::is_directory(st) ? "a directory" : fs::is_fifo(st) ? "a FIFO" :
+                       fs::is_character_file(st) || fs::is_block_file(st) ? "a device" : "not a regular file";
+    throw InputError(path, "", std::string("not a scene file (given ") + kind + ", allowed a regular TOML file)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open the scene file (missing or unreadable)");
-  std::stringstream buf;
-  buf << in.rdbuf();
+  // At most one byte past the limit is read, so a file that grows while read stays bounded.
+  std::string text(scene_detail::kMaxSceneBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw InputError(path, "", "cannot read the scene file");
-  return parse_scene(buf.str(), path, overrides);
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > scene_detail::kMaxSceneBytes) {
+    throw InputError(path, "", "scene too large (more than " + std::to_string(scene_detail::kMaxSceneBytes) +
+                                   " bytes, allowed at most that)");
+  }
+  return parse_scene(text, path, overrides);
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #include "core/scene_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -78,6 +79,13 @@ class SectionReader {
     const toml::node* n = find(key);
     if (!n) return def;
     auto i = n->as_integer();
+    if (auto f = n->as_floating_point(); f && std::isfinite(f->get()) && std::floor(f->get()) == f->get() &&
+                                         (f->get() >= 0x1p63 || f->get() < static_cast<double>(lo) || f->get() > static_cast<double>(hi))) {
+      // A whole number too large for 64 bits (read as a real number): its range is the problem.
+      bad(key, "out of range (given " + describe(*n) + where(*n) + ", allowed " + std::to_string(lo) +
+                   " <= value <= " + std::to_string(hi) + ")");
+      return def;
+    }
     if (!i) {
       bad(key, "must be a whole number (given " + describe(*n) + where(*n) + ", allowed " +
                    std::to_string(lo) + " <= value <= " + std::to_string(hi) + ")");
@@ -241,7 +249,133 @@ class SectionReader {
   const std::set<std::string>* overrides_ = nullptr;
 };
 
+// The text with control characters shown as \n, \t, \xNN, for messages.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else out += static_cast<char>(c);
+  }
+  return out;
+}
+
+bool is_whole_number_text(const std::string& v) {
+  std::size_t i = (!v.empty() && (v[0] == '+' || v[0] == '-')) ? 1 : 0;
+  if (i >= v.size()) return false;
+  for (; i < v.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(v[i])) && v[i] != '_') return false;
+  return true;
+}
+
+// A word the shell passes unquoted that TOML would not take (md, runs/out.h5): taken as text.
+bool is_bare_word(const std::string& v) {
+  if (v.empty()) return false;
+  for (unsigned char c : v)
+    if (!(std::isalnum(c) || c == '_' || c == '-' || c == '.' || c == '/' || c == '+' || c == ':' || c == '~' ||
+          c == '@' || c == '%' || c >= 0x80))
+      return false;
+  return true;
+}
+
 }  // namespace
+
+std::size_t toml_nesting_depth(std::string_view t) {
+  const std::size_t n = t.size();
+  // Skips the string starting at i (a quote); returns the index just past it.
+  auto skip_string = [&](std::size_t i) {
+    const char q = t[i];
+    const bool triple = i + 2 < n && t[i + 1] == q && t[i + 2] == q;
+    std::size_t j = i + (triple ? 3 : 1);
+    while (j < n) {
+      if (q == '"' && t[j] == '\\') {
+        j += 2;
+        continue;
+      }
+      if (!triple && t[j] == '\n') return j;
+      if (t[j] == q && (!triple || (j + 2 < n && t[j + 1] == q && t[j + 2] == q))) return j + (triple ? 3 : 1);
+      ++j;
+    }
+    return n;
+  };
+  struct Open {
+    char bracket;
+    std::size_t key_dots;  // dots of the key whose value this bracket opened
+  };
+  std::vector<Open> stack;
+  std::size_t deepest = 0, header = 0, enclosing = 0, key_dots = 0;
+  bool key_mode = true, line_start = true;
+  auto note = [&] { deepest = std::max(deepest, header + enclosing + stack.size() + key_dots); };
+  for (std::size_t i = 0; i < n;) {
+    const char c = t[i];
+    if (c == '#') {
+      while (i < n && t[i] != '\n') ++i;
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      i = skip_string(i);
+      line_start = false;
+      continue;
+    }
+    if (c == '\n') {
+      if (stack.empty()) key_mode = true, key_dots = 0;
+      line_start = true;
+      ++i;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') {
+      ++i;
+      continue;
+    }
+    if (key_mode && stack.empty() && line_start && c == '[') {
+      // A [table] or [[array of tables]] header: its depth is its dots plus one (two).
+      std::size_t dots = 0, j = i + 1;
+      while (j < n && t[j] != '\n') {
+        if (t[j] == '"' || t[j] == '\'') {
+          j = skip_string(j);
+          continue;
+        }
+        if (t[j] == '.') ++dots;
+        if (t[j] == '#') break;
+        ++j;
+      }
+      header = dots + (i + 1 < n && t[i + 1] == '[' ? 2 : 1);
+      key_dots = 0;
+      note();
+      i = j;
+      continue;
+    }
+    line_start = false;
+    if (key_mode) {
+      if (c == '.') ++key_dots, note();
+      else if (c == '=') key_mode = false;
+      else if (c == '}' && !stack.empty() && stack.back().bracket == '{') {  // "{}" or a trailing comma
+        enclosing -= stack.back().key_dots + 1;
+        key_dots = stack.back().key_dots;
+        stack.pop_back();
+        key_mode = false;
+      }
+    } else if (c == '[' || c == '{') {
+      stack.push_back({c, key_dots});
+      if (c == '{') enclosing += key_dots + 1, key_dots = 0, key_mode = true;
+      note();
+    } else if ((c == ']' || c == '}') && !stack.empty()) {
+      if (stack.back().bracket == '{') enclosing -= stack.back().key_dots + 1;
+      key_dots = stack.back().key_dots;
+      stack.pop_back();
+    } else if (c == ',' && !stack.empty() && stack.back().bracket == '{') {
+      key_mode = true, key_dots = 0;
+    }
+    ++i;
+  }
+  return deepest;
+}
 
 void apply_overrides(toml::table& root, const std::vector<Override>& overrides, Diagnostics& d,
                      std::set<std::string>& override_keys) {
@@ -260,23 +394,42 @@ void apply_overrides(toml::table& root, const std::vector<Override>& overrides, 
                                 (near.empty() ? "" : "; did you mean \"" + near + "\"?"));
       continue;
     }
-    // The value is TOML; a bare word that does not parse is taken as a string (mode=md).
+    // The value is exactly one TOML value on one line; a bare word that does not parse is taken
+    // as a string (mode=md, a path). Anything else that does not parse is refused, never cut.
+    const std::string given = "given \"" + printable(o.value) + "\"";
+    if (o.value.find_first_of("\n\r") != std::string::npos) {
+      d.add("--set", o.key, "must be one TOML value on one line (" + given + ", which holds a line break)");
+      continue;
+    }
+    if (o.value.size() > 65536 || toml_nesting_depth(o.value) > kMaxNesting) {
+      d.add("--set", o.key, "value too large or nested too deep (" + given.substr(0, 80) + "..., allowed " +
+                                std::to_string(kMaxNesting) + " levels and 64 KiB)");
+      continue;
+    }
     toml::table parsed;
+    bool ok = false;
     try {
       parsed = toml::parse("v = " + o.value);
+      ok = parsed.size() == 1 && parsed.contains("v");
     } catch (const toml::parse_error&) {
-      std::string quoted = "\"";
-      for (char c : o.value) {
-        if (c == '"' || c == '\\') quoted += '\\';
-        quoted += c;
-      }
-      quoted += "\"";
+    }
+    if (!ok && is_whole_number_text(o.value)) {
+      // Beyond 64 bits: read as a real number, so that the key's range check reports it.
       try {
-        parsed = toml::parse("v = " + quoted);
-      } catch (const toml::parse_error& e) {
-        d.add("--set", o.key, std::string("value is not valid TOML (given \"") + o.value + "\")");
-        continue;
+        parsed = toml::parse("v = " + o.value + ".0");
+        ok = true;
+      } catch (const toml::parse_error&) {
       }
+    }
+    if (!ok && is_bare_word(o.value)) {
+      parsed = toml::table{};
+      parsed.insert("v", o.value);
+      ok = true;
+    }
+    if (!ok) {
+      d.add("--set", o.key, "not one TOML value (" + given +
+                                "; allowed a number, true/false, a \"quoted string\", a bare word or an [array])");
+      continue;
     }
     toml::node* v = parsed.get("v");
     auto* section = root.get(sec);
