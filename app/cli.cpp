@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <new>
+#include <set>
 
 #include "core/errors.hpp"
 #include "core/scene.hpp"
@@ -64,6 +65,23 @@ struct Args {
 Args parse(const std::vector<std::string>& a) {
   Args r;
   r.command = a.at(0);
+  // Every option but --set at most once: with two -o, which one was meant?
+  std::set<std::string> seen;
+  auto once = [&](const std::string& name, const std::string& given) {
+    if (!seen.insert(name).second)
+      throw InputError("command line", name, "given twice (second: \"" + given + "\", allowed once)");
+  };
+  auto output = [&](const std::string& v, const std::string& given) {
+    once("-o", given == "-o" || given == "--output" ? given + " " + v : given);
+    if (v.empty()) throw InputError("command line", "-o", "needs a file path (given \"\")");
+    // A folder is not a result file (the output checks of the run come later; this names the
+    // mistake rather than calling it an existing file).
+    std::error_code ec;
+    if (v.back() == '/' || std::filesystem::is_directory(v, ec))
+      throw InputError(v, "", "output path is a directory (given -o " + v + ", allowed a file path, e.g. " +
+                                  (std::filesystem::path(v) / "out.h5").lexically_normal().string() + ")");
+    return v;
+  };
   for (std::size_t i = 1; i < a.size(); ++i) {
     const std::string& x = a[i];
     auto value = [&](const char* opt) -> std::string {
@@ -71,13 +89,14 @@ Args parse(const std::vector<std::string>& a) {
       return a[++i];
     };
     if (x == "-h" || x == "--help") r.help = true;
-    else if (x == "-o" || x == "--output") r.output = value("-o");
-    else if (x.rfind("--output=", 0) == 0) r.output = x.substr(9);
+    else if (x == "-o" || x == "--output") r.output = output(value("-o"), x);
+    else if (x.rfind("--output=", 0) == 0) r.output = output(x.substr(9), x);
     else if (x == "--set") r.overrides.push_back(parse_override(value("--set")));
     else if (x.rfind("--set=", 0) == 0) r.overrides.push_back(parse_override(x.substr(6)));
-    else if (x == "--force") r.force = true;
-    else if (x == "--quiet" || x == "-q") r.quiet = true;
+    else if (x == "--force") once("--force", x), r.force = true;
+    else if (x == "--quiet" || x == "-q") once("--quiet", x), r.quiet = true;
     else if (x == "--stop-after") {
+      once("--stop-after", x);
       const std::string v = value("--stop-after");
       try {
         std::size_t pos = 0;

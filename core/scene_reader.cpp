@@ -380,7 +380,12 @@ std::size_t toml_nesting_depth(std::string_view t) {
 void apply_overrides(toml::table& root, const std::vector<Override>& overrides, Diagnostics& d,
                      std::set<std::string>& override_keys) {
   const std::vector<std::string>& sections = scene_sections();
+  std::set<std::string> given;
   for (const auto& o : overrides) {
+    if (!given.insert(o.key).second) {
+      d.add("--set", o.key, "set twice (second: \"" + printable(o.value) + "\", allowed once per key)");
+      continue;
+    }
     const auto dot = o.key.find('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == o.key.size() ||
         o.key.find('.', dot + 1) != std::string::npos) {
@@ -396,13 +401,13 @@ void apply_overrides(toml::table& root, const std::vector<Override>& overrides, 
     }
     // The value is exactly one TOML value on one line; a bare word that does not parse is taken
     // as a string (mode=md, a path). Anything else that does not parse is refused, never cut.
-    const std::string given = "given \"" + printable(o.value) + "\"";
+    const std::string shown = "given \"" + printable(o.value) + "\"";
     if (o.value.find_first_of("\n\r") != std::string::npos) {
-      d.add("--set", o.key, "must be one TOML value on one line (" + given + ", which holds a line break)");
+      d.add("--set", o.key, "must be one TOML value on one line (" + shown + ", which holds a line break)");
       continue;
     }
     if (o.value.size() > 65536 || toml_nesting_depth(o.value) > kMaxNesting) {
-      d.add("--set", o.key, "value too large or nested too deep (" + given.substr(0, 80) + "..., allowed " +
+      d.add("--set", o.key, "value too large or nested too deep (" + shown.substr(0, 80) + "..., allowed " +
                                 std::to_string(kMaxNesting) + " levels and 64 KiB)");
       continue;
     }
@@ -427,7 +432,7 @@ void apply_overrides(toml::table& root, const std::vector<Override>& overrides, 
       ok = true;
     }
     if (!ok) {
-      d.add("--set", o.key, "not one TOML value (" + given +
+      d.add("--set", o.key, "not one TOML value (" + shown +
                                 "; allowed a number, true/false, a \"quoted string\", a bare word or an [array])");
       continue;
     }
