@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -18,52 +20,78 @@ std::string fmt(double x, int prec = 6) {
   o << x;
   return o.str();
 }
+// Reports a cross-key problem, naming where its values came from: the scene file, or --set when
+// one of them was given there. A check reading a key already refused (whose default now stands
+// in) stays silent: its complaint would be about a value nobody gave.
+class Checker {
+ public:
+  Checker(const Scene& s, const std::set<std::string>& overrides, Diagnostics& d)
+      : s_(s), overrides_(overrides), refused_(d), d_(d) {}
+  // keys: the key the problem is reported at, then every other key the check reads.
+  void add(std::initializer_list<const char*> keys, const std::string& what) {
+    std::string from_set;
+    for (const char* k : keys) {
+      if (refused_.has_key(k)) return;
+      if (overrides_.count(k)) from_set += (from_set.empty() ? "" : ", ") + std::string(k);
+    }
+    const std::string first = *keys.begin();
+    if (from_set.empty()) d_.add(s_.file, first, what);
+    else if (from_set == first) d_.add("--set", first, what);
+    else d_.add("--set", first, what + "; from --set: " + from_set + ", the rest from " + s_.file);
+  }
+
+ private:
+  const Scene& s_;
+  const std::set<std::string>& overrides_;
+  const Diagnostics refused_;  // the single-key problems, before any cross-key one
+  Diagnostics& d_;
+};
+
 // Cross-key checks of [hydro] (mode = "hydro" only); the files' contents are checked when read.
-void check_hydro(const Scene& s, Diagnostics& d) {
-  const std::string& f = s.file;
+void check_hydro(const Scene& s, Checker& c) {
   const HydroSection& h = s.hydro;
   if (s.scene.geometry != GeometryKind::vibrated_bed) {
-    d.add(f, "scene.geometry", std::string("hydro needs gravity (given \"") + to_string(s.scene.geometry) +
+    c.add({"scene.geometry", "scene.mode"}, std::string("hydro needs gravity (given \"") + to_string(s.scene.geometry) +
                                    "\", allowed \"vibrated_bed\")");
   }
   if (!(h.z_bottom < s.box.height)) {
-    d.add(f, "hydro.z_bottom", "outside the box (given " + fmt(h.z_bottom) + " with box.height " + fmt(s.box.height) +
+    c.add({"hydro.z_bottom", "box.height"}, "outside the box (given " + fmt(h.z_bottom) + " with box.height " + fmt(s.box.height) +
                                    ", allowed 0 <= z_bottom < box.height)");
   } else if (!(h.z_top > h.z_bottom)) {
-    d.add(f, "hydro.z_top", "not above hydro.z_bottom (given " + fmt(h.z_top) + " with z_bottom " + fmt(h.z_bottom) +
+    c.add({"hydro.z_top", "hydro.z_bottom", "box.height"}, "not above hydro.z_bottom (given " + fmt(h.z_top) + " with z_bottom " + fmt(h.z_bottom) +
                                 ", allowed z_bottom < z_top <= box.height)");
   }
   if (h.z_top > s.box.height) {
-    d.add(f, "hydro.z_top", "above the lid (given " + fmt(h.z_top) + " with box.height " + fmt(s.box.height) +
+    c.add({"hydro.z_top", "box.height"}, "above the lid (given " + fmt(h.z_top) + " with box.height " + fmt(s.box.height) +
                                 ", allowed z_top <= box.height)");
   }
   if (!h.boundary_file.empty()) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(h.boundary_file, ec)) {
-      d.add(f, "hydro.boundary_file", "boundary file missing (given \"" + h.boundary_file +
+      c.add({"hydro.boundary_file"}, "boundary file missing (given \"" + h.boundary_file +
                                           "\", allowed the .h5 output of a particle run, or \"\" to use "
                                           "hydro.boundary_temperature and hydro.mass_above)");
     }
     if (h.boundary_temperature != 0.0 || h.mass_above != 0.0) {
-      d.add(f, "hydro.boundary_file", "boundary data given twice (boundary_file and boundary_temperature/mass_above; "
+      c.add({"hydro.boundary_file", "hydro.boundary_temperature", "hydro.mass_above"}, "boundary data given twice (boundary_file and boundary_temperature/mass_above; "
                                       "allowed one of the two: leave boundary_temperature and mass_above at 0 with a file)");
     }
   } else {
     if (!(h.boundary_temperature > 0.0)) {
-      d.add(f, "hydro.boundary_temperature", "needed without hydro.boundary_file (given " + fmt(h.boundary_temperature) +
+      c.add({"hydro.boundary_temperature", "hydro.boundary_file"}, "needed without hydro.boundary_file (given " + fmt(h.boundary_temperature) +
                                                  ", allowed value > 0, in g sigma)");
     }
     if (!(h.mass_above > 0.0)) {
-      d.add(f, "hydro.mass_above", "needed without hydro.boundary_file (given " + fmt(h.mass_above) +
+      c.add({"hydro.mass_above", "hydro.boundary_file"}, "needed without hydro.boundary_file (given " + fmt(h.mass_above) +
                                        ", allowed value > 0, grains per sigma^2 between z_bottom and z_top)");
     } else {
       const double per_area = static_cast<double>(s.grains.count) / (s.box.width * s.box.width);
       const double fits = 6.0 / std::numbers::pi * h.max_volume_fraction * (h.z_top - h.z_bottom);
       if (h.mass_above > per_area) {
-        d.add(f, "hydro.mass_above", "more grains above z_bottom than the scene holds (given " + fmt(h.mass_above) +
+        c.add({"hydro.mass_above", "grains.count", "box.width"}, "more grains above z_bottom than the scene holds (given " + fmt(h.mass_above) +
                                          " per sigma^2, allowed at most grains.count / box.width^2 = " + fmt(per_area) + ")");
       } else if (h.z_top > h.z_bottom && h.mass_above > fits) {
-        d.add(f, "hydro.mass_above", "does not fit between z_bottom and z_top (given " + fmt(h.mass_above) +
+        c.add({"hydro.mass_above", "hydro.max_volume_fraction", "hydro.z_top", "hydro.z_bottom", "box.height"}, "does not fit between z_bottom and z_top (given " + fmt(h.mass_above) +
                                          " per sigma^2, allowed at most " + fmt(fits) +
                                          ": the number density at max_volume_fraction times z_top - z_bottom)");
       }
@@ -72,83 +100,78 @@ void check_hydro(const Scene& s, Diagnostics& d) {
   if (h.restitution_model == HydroSection::RestitutionModel::cooling_run) {
     std::error_code ec;
     if (h.cooling_file.empty() || !std::filesystem::is_regular_file(h.cooling_file, ec)) {
-      d.add(f, "hydro.cooling_file", "cooling run missing (given \"" + h.cooling_file +
+      c.add({"hydro.cooling_file", "hydro.restitution_model"}, "cooling run missing (given \"" + h.cooling_file +
                                          "\", allowed the .h5 output of a periodic_cube run; needed by "
                                          "restitution_model = \"cooling_run\")");
     }
   }
   if (h.backend == HydroSection::Backend::kinsol && h.linear_solver == HydroSection::LinearSolver::krylov) {
-    d.add(f, "hydro.linear_solver", "not offered by kinsol (given \"krylov\" with backend \"kinsol\", allowed \"direct\" "
+    c.add({"hydro.linear_solver", "hydro.backend"}, "not offered by kinsol (given \"krylov\" with backend \"kinsol\", allowed \"direct\" "
                                     "(band LU), or backend = \"snes\" for GMRES + ILU)");
   }
 }
 
 // Cross-key checks of [hybrid] (mode = "hybrid" only). Its DSMC part obeys [dsmc]'s rules too.
-void check_dsmc(const Scene& s, Diagnostics& d);
-void check_hybrid(const Scene& s, Diagnostics& d) {
-  const std::string& f = s.file;
+void check_dsmc(const Scene& s, Checker& c);
+void check_hybrid(const Scene& s, Checker& c) {
   const HybridSection& b = s.hybrid;
   if (s.scene.geometry != GeometryKind::vibrated_bed) {
-    d.add(f, "scene.geometry", std::string("a hybrid run needs a plate below and a gas above (given \"") +
+    c.add({"scene.geometry", "scene.mode"}, std::string("a hybrid run needs a plate below and a gas above (given \"") +
                                    to_string(s.scene.geometry) + "\" with mode \"hybrid\", allowed \"vibrated_bed\")");
     return;
   }
   if (!(b.band_top > b.band_bottom)) {
-    d.add(f, "hybrid.band_top", "must lie above hybrid.band_bottom (given " + fmt(b.band_top) + " with band_bottom " +
+    c.add({"hybrid.band_top", "hybrid.band_bottom"}, "must lie above hybrid.band_bottom (given " + fmt(b.band_top) + " with band_bottom " +
                                     fmt(b.band_bottom) + ", allowed band_bottom < value)");
   }
   // Grains handed down must land clear of the plate, whose top reaches the amplitude.
   if (b.band_bottom < s.plate.amplitude + 1.0) {
-    d.add(f, "hybrid.band_bottom", "too close to the plate (given " + fmt(b.band_bottom) + " with plate.amplitude " +
+    c.add({"hybrid.band_bottom", "plate.amplitude"}, "too close to the plate (given " + fmt(b.band_bottom) + " with plate.amplitude " +
                                        fmt(s.plate.amplitude) + ", allowed value >= amplitude + 1)");
   }
   if (b.band_top > s.box.height - 1.0) {
-    d.add(f, "hybrid.band_top", "at or above the lid (given " + fmt(b.band_top) + " with box.height " +
+    c.add({"hybrid.band_top", "box.height"}, "at or above the lid (given " + fmt(b.band_top) + " with box.height " +
                                     fmt(s.box.height) + ", allowed value <= height - 1)");
   }
   if (s.grains.restitution == 0.0) {
-    d.add(f, "grains.restitution",
+    c.add({"grains.restitution", "scene.mode"},
           "e0 = 0 cannot be run by the event-driven MD part (given 0, allowed 0 < value <= 1 with mode \"hybrid\")");
   }
-  check_dsmc(s, d);
+  check_dsmc(s, c);
 }
 
 // Cross-key checks of [dsmc] (mode = "dsmc" only); the knobs' fitness is reported by `shaker check`.
-void check_dsmc(const Scene& s, Diagnostics& d) {
-  const std::string& f = s.file;
+void check_dsmc(const Scene& s, Checker& c) {
   const DsmcSection& k = s.dsmc;
   if (k.weight != 1.0) {
     // The driver's sampler counts simulators as grains and collision observer calls as grain
     // collisions; both would need scaling by the weight.
-    d.add(f, "dsmc.weight", "not available in this version (given " + fmt(k.weight) +
+    c.add({"dsmc.weight", "scene.mode"}, "not available in this version (given " + fmt(k.weight) +
                                 ", allowed 1: one simulator per grain)");
   }
   const double extent = s.scene.geometry == GeometryKind::vibrated_bed ? s.box.height : s.box.width;
   if (k.cell_height > extent) {
-    d.add(f, "dsmc.cell_height", "taller than the box (given " + fmt(k.cell_height) + " with " +
+    c.add({"dsmc.cell_height", "box.height", "box.width", "scene.geometry"}, "taller than the box (given " + fmt(k.cell_height) + " with " +
                                      (s.scene.geometry == GeometryKind::vibrated_bed ? "box.height " : "box.width ") +
                                      fmt(extent) + ", allowed 0 <= value <= that)");
   }
   if (k.cell_width > s.box.width) {
-    d.add(f, "dsmc.cell_width", "wider than the box (given " + fmt(k.cell_width) + " with box.width " +
+    c.add({"dsmc.cell_width", "box.width"}, "wider than the box (given " + fmt(k.cell_width) + " with box.width " +
                                     fmt(s.box.width) + ", allowed 0 <= value <= box.width; 0 = whole layers)");
   }
 }
 
-}  // namespace
-
-void check_scene_consistency(const Scene& s, Diagnostics& d) {
-  const std::string& f = s.file;
+void check_consistency(const Scene& s, Checker& c) {
   const double grain_volume = std::numbers::pi / 6.0;
   const double n = static_cast<double>(s.grains.count);
   const double w = s.box.width;
-  if (s.scene.mode == Mode::hybrid) check_hybrid(s, d);
-  if (s.scene.mode == Mode::hydro) check_hydro(s, d);
-  if (s.scene.mode == Mode::dsmc) check_dsmc(s, d);
+  if (s.scene.mode == Mode::hybrid) check_hybrid(s, c);
+  if (s.scene.mode == Mode::hydro) check_hydro(s, c);
+  if (s.scene.mode == Mode::dsmc) check_dsmc(s, c);
   if (s.scene.mode == Mode::md && s.grains.restitution == 0.0) {
     // A perfectly inelastic pair stays in contact after its impact: the event-driven MD would
     // collide it again at once, forever. DSMC and hydro accept e0 = 0.
-    d.add(f, "grains.restitution",
+    c.add({"grains.restitution", "scene.mode"},
           "e0 = 0 cannot be run by the event-driven MD (given 0, allowed 0 < value <= 1 with mode \"md\"; "
           "e.g. 0.01)");
   }
@@ -156,41 +179,41 @@ void check_scene_consistency(const Scene& s, Diagnostics& d) {
     // The grains must fit below the lid, above the plate's top position, at random close packing.
     const double free_height = s.box.height - 2.0 * s.plate.amplitude - 1.0;
     if (free_height <= 1.0) {
-      d.add(f, "plate.amplitude",
+      c.add({"plate.amplitude", "box.height"},
             "the plate reaches the lid (given amplitude " + fmt(s.plate.amplitude) + " with box.height " +
                 fmt(s.box.height) + ", allowed 2 amplitude + 2 < height)");
     } else {
       const double nu = n * grain_volume / (w * w * free_height);
       if (nu > kRandomClosePacking) {
-        d.add(f, "grains.count",
+        c.add({"grains.count", "box.width", "box.height", "plate.amplitude"},
               "the grains do not fit below the lid (given " + std::to_string(s.grains.count) +
                   " grains, volume fraction " + fmt(nu, 3) + " of the free volume, allowed at most " +
                   fmt(kRandomClosePacking) + ": random close packing)");
       }
     }
     if (s.run.duration != 0.0) {
-      d.add(f, "run.duration", "is for periodic_cube (given " + fmt(s.run.duration) +
+      c.add({"run.duration", "scene.geometry"}, "is for periodic_cube (given " + fmt(s.run.duration) +
                                    ", allowed 0 with vibrated_bed: use run.transient_cycles and run.sample_cycles)");
     }
   } else {
     if (s.has_plate_section) {
-      d.add(f, "plate", "periodic_cube has no plate (given a [plate] section, allowed: none)");
+      c.add({"plate", "scene.geometry"}, "periodic_cube has no plate (given a [plate] section, allowed: none)");
     }
     const double nu = n * grain_volume / (w * w * w);
     // The cube is filled by lattice placement (simple cubic, spacing >= 1): at most floor(w)^3 grains.
     const double cells = std::floor(w) * std::floor(w) * std::floor(w);
     if (nu > 0.5 || n > cells) {
-      d.add(f, "grains.count",
+      c.add({"grains.count", "box.width", "scene.geometry"},
             "too many grains for the cube (given " + std::to_string(s.grains.count) + ", volume fraction " +
                 fmt(nu, 3) + "; allowed at most " + fmt(std::min(cells, 0.5 * w * w * w / grain_volume), 10) +
                 " grains for box.width " + fmt(w) + ": nu <= 0.5 and one lattice site per grain)");
     }
     if (s.grains.count < 2) {
-      d.add(f, "grains.count", "a periodic cube needs at least two grains: its temperature is that of the velocities "
+      c.add({"grains.count", "scene.geometry"}, "a periodic cube needs at least two grains: its temperature is that of the velocities "
                                "about their mean (given " + std::to_string(s.grains.count) + ", allowed >= 2)");
     }
     if (!(s.run.duration > 0.0)) {
-      d.add(f, "run.duration", "periodic_cube needs a run time (given " + fmt(s.run.duration) +
+      c.add({"run.duration", "scene.geometry"}, "periodic_cube needs a run time (given " + fmt(s.run.duration) +
                                    ", allowed value > 0, in initial mean free times)");
     }
   }
@@ -198,36 +221,43 @@ void check_scene_consistency(const Scene& s, Diagnostics& d) {
     auto p = s.sampling.phases;
     for (std::size_t i = 1; i < p.size(); ++i) {
       if (!(p[i] > p[i - 1])) {
-        d.add(f, "sampling.phases", "must be strictly increasing (given " + fmt(p[i - 1]) + " then " +
+        c.add({"sampling.phases"}, "must be strictly increasing (given " + fmt(p[i - 1]) + " then " +
                                         fmt(p[i]) + ", allowed increasing values in [0, 1))");
         break;
       }
     }
   }
   if (s.sampling.lateral_column_width > w) {
-    d.add(f, "sampling.lateral_column_width",
+    c.add({"sampling.lateral_column_width", "box.width"},
           "wider than the box (given " + fmt(s.sampling.lateral_column_width) + " with box.width " + fmt(w) +
               ", allowed 0 < value <= box.width)");
   }
   {
     const auto& e = s.sampling.lateral_bands;
     if (e.size() < 2) {
-      d.add(f, "sampling.lateral_bands", "needs at least 2 edges (given " + std::to_string(e.size()) +
+      c.add({"sampling.lateral_bands"}, "needs at least 2 edges (given " + std::to_string(e.size()) +
                                              ", allowed at least 2 strictly increasing edges in sigma)");
     }
     for (std::size_t i = 1; i < e.size(); ++i) {
       if (!(e[i] > e[i - 1])) {
-        d.add(f, "sampling.lateral_bands", "must be strictly increasing (given " + fmt(e[i - 1]) + " then " +
+        c.add({"sampling.lateral_bands"}, "must be strictly increasing (given " + fmt(e[i - 1]) + " then " +
                                                fmt(e[i]) + ", allowed strictly increasing edges in sigma)");
         break;
       }
     }
   }
   if (s.run.block_cycles > s.run.sample_cycles && s.scene.geometry == GeometryKind::vibrated_bed) {
-    d.add(f, "run.block_cycles",
+    c.add({"run.block_cycles", "run.sample_cycles"},
           "longer than the sampling (given " + std::to_string(s.run.block_cycles) + " with run.sample_cycles " +
               std::to_string(s.run.sample_cycles) + ", allowed at most sample_cycles; two or more blocks give error bars)");
   }
+}
+
+}  // namespace
+
+void check_scene_consistency(const Scene& s, const std::set<std::string>& override_keys, Diagnostics& d) {
+  Checker c(s, override_keys, d);
+  check_consistency(s, c);
 }
 
 DerivedFigures derive_figures(const Scene& s) {
