@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -15,11 +16,18 @@ namespace shaker::scene_detail {
 
 namespace {
 
+// Shortest form that reads back, exponents as docs/scene.md writes them (1e7, not 1e+07).
 std::string fmt(double x) {
-  std::ostringstream o;
-  o.precision(10);
-  o << x;
-  return o.str();
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  const std::string s(buf, res.ptr);
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '+') continue;
+    if (s[i] == '0' && i > 0 && s.find('e') < i && (s[i - 1] == 'e' || s[i - 1] == '-' || s[i - 1] == '+')) continue;
+    out += s[i];
+  }
+  return out;
 }
 
 std::string describe(const toml::node& n) {
@@ -51,7 +59,9 @@ class SectionReader {
 
   // A real number in [lo, hi] (open ends when lo_open/hi_open). Integers are accepted.
   double number(const std::string& key, double def, double lo, double hi, bool lo_open = false,
-                bool hi_open = false, const std::string& allowed = "") {
+                bool hi_open = false, const std::string& note = "") {
+    // Every limit is stated, the upper one too, even where the note explains the lower one.
+    const std::string allowed = range_text(lo, hi, lo_open, hi_open) + (note.empty() ? "" : " (" + note + ")");
     known_.push_back(key);
     const toml::node* n = find(key);
     if (!n) return def;
@@ -62,13 +72,13 @@ class SectionReader {
       x = static_cast<double>(i->get());
     } else {
       bad(key, "must be a number (given " + describe(*n) + where(*n) + ", allowed " +
-                   (allowed.empty() ? range_text(lo, hi, lo_open, hi_open) : allowed) + ")");
+                   allowed + ")");
       return def;
     }
     const bool ok = std::isfinite(x) && (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
     if (!ok) {
       bad(key, "out of range (given " + describe(*n) + where(*n) + ", allowed " +
-                   (allowed.empty() ? range_text(lo, hi, lo_open, hi_open) : allowed) + ")");
+                   allowed + ")");
       return def;
     }
     return x;
@@ -191,7 +201,7 @@ class SectionReader {
   SettingValue read(const Setting& row, const SettingValue& def) {
     switch (row.type) {
       case SettingType::number:
-        return number(row.key, std::get<double>(def), row.lo, row.hi, row.lo_open, row.hi_open, row.allowed);
+        return number(row.key, std::get<double>(def), row.lo, row.hi, row.lo_open, row.hi_open, row.note);
       case SettingType::integer: return integer(row.key, std::get<std::int64_t>(def), row.int_lo, row.int_hi);
       case SettingType::choice: return choice(row.key, std::get<std::string>(def), row.options);
       case SettingType::number_array:

@@ -79,7 +79,7 @@ class Row {
     return *this;
   }
   Row& unit(std::string u) { return s().unit = std::move(u), *this; }
-  Row& allowed(std::string a) { return s().allowed = std::move(a), *this; }
+  Row& note(std::string a) { return s().note = std::move(a), *this; }
   Row& doc(std::string d) { return s().doc = std::move(d), *this; }
   Row& default_from(std::function<SettingValue(const Scene&)> f, std::string text) {
     s().default_from = std::move(f), s().default_text = std::move(text);
@@ -164,40 +164,40 @@ std::vector<Setting> make_rows() {
   scene.integer<std::uint64_t>("seed", &SceneSection::seed, 1).range(I{0}, std::numeric_limits<I>::max())
       .doc("seeds the initial state; a run is a pure function of scene and seed");
   scene.number("gravity", &SceneSection::gravity, 9.81).range(0.0, inf, open).unit("m/s²")
-      .allowed("value > 0 (m/s^2)").doc("sets the units; acts only in vibrated_bed");
+      .note("m/s^2").doc("sets the units; acts only in vibrated_bed");
 
   SectionRows<GrainsSection> grains(rows, "grains", &Scene::grains);
   grains.integer<I>("count", &G::count, 8333).range(I{1}, I{100'000'000}).doc("N, the number of grains");
-  grains.number("diameter", &G::diameter, 165e-6).range(0.0, inf, open).unit("m").allowed("value > 0 (metres)")
+  grains.number("diameter", &G::diameter, 165e-6).range(0.0, inf, open).unit("m").note("metres")
       .doc("σ, the length unit");
   grains.number("restitution", &G::restitution, 0.9).range(0.0, 1.0)
       .doc("e0; 0 is refused in md and hybrid modes (a perfectly inelastic pair would collide again at once "
            "in the event-driven MD)");
   grains.choice("restitution_law", &G::restitution_law, kRestitutionLaws, RestitutionLaw::walton)
       .doc("e = max[e0, 1 − (1 − e0)(v_n/√(gσ))^¾] or e = e0");
-  grains.number("friction", &G::friction, 0.5).range(0.0, inf).allowed("0 <= value (finite)")
+  grains.number("friction", &G::friction, 0.5).range(0.0, inf).note("finite")
       .doc("μ; 0 = smooth grains (no rotation stored)");
   grains.number("tangential_restitution", &G::tangential_restitution, 0.35).range(-1.0, 1.0).doc("β0");
-  grains.number("temperature_ratio", &G::temperature_ratio, 1.0).range(0.0, inf).allowed("0 <= value (finite)")
+  grains.number("temperature_ratio", &G::temperature_ratio, 1.0).range(0.0, inf).note("finite")
       .doc("periodic_cube: initial T_rot/T_tr (rough grains)");
 
   SectionRows<BoxSection> box(rows, "box", &Scene::box);
-  box.number("width", &BoxSection::width, 50.0).range(4.0, 1e6).unit("σ").allowed("4 <= value <= 1e6 (sigma)")
+  box.number("width", &BoxSection::width, 50.0).range(4.0, 1e6).unit("σ").note("sigma")
       .doc("periodic square bottom side (vibrated_bed) or cube side (periodic_cube)");
-  box.number("height", &BoxSection::height, 300.0).range(4.0, 1e7).unit("σ").allowed("4 <= value <= 1e7 (sigma)")
+  box.number("height", &BoxSection::height, 300.0).range(4.0, 1e7).unit("σ").note("sigma")
       .doc("lid height above the plate's mean position (vibrated_bed)");
 
   SectionRows<PlateSection> plate(rows, "plate", &Scene::plate);
-  plate.number("amplitude", &PlateSection::amplitude, 3.0).range(0.0, 1e6).unit("σ").allowed("0 <= value (sigma)")
+  plate.number("amplitude", &PlateSection::amplitude, 3.0).range(0.0, 1e6).unit("σ").note("sigma")
       .doc("A; 0 = still plate");
   plate.number("frequency", &PlateSection::frequency, 169.0).range(0.0, 1e7, open).unit("Hz")
-      .allowed("value > 0 (Hz)").doc("f");
+      .note("Hz").doc("f");
 
   SectionRows<RunSection> run(rows, "run", &Scene::run);
   run.integer<I>("transient_cycles", &R::transient_cycles, 50).range(I{0}, I{100'000'000})
       .doc("cycles discarded before sampling");
   run.integer<I>("sample_cycles", &R::sample_cycles, 40).range(I{1}, I{100'000'000}).doc("cycles sampled");
-  run.number("duration", &R::duration, 0.0).range(0.0, 1e9).unit("τ0").allowed("0 <= value (mean free times)")
+  run.number("duration", &R::duration, 0.0).range(0.0, 1e9).unit("τ0").note("mean free times")
       .doc("periodic_cube run time in initial mean free times τ0 (> 0 there, 0 in vibrated_bed)");
   run.integer<I>("checkpoint_every", &R::checkpoint_every, 10).range(I{0}, I{100'000'000})
       .doc("cycles between checkpoints (0 = only on SIGINT/SIGTERM)");
@@ -212,12 +212,12 @@ std::vector<Setting> make_rows() {
            "every slab and phase's moments) are kept");
 
   SectionRows<SamplingSection> sampling(rows, "sampling", &Scene::sampling);
-  sampling.number("bin_height", &S::bin_height, 1.0).range(0.0, 1e6, open).unit("σ").allowed("value > 0 (sigma)")
+  sampling.number("bin_height", &S::bin_height, 1.0).range(0.0, 1e6, open).unit("σ").note("sigma")
       .doc("slab height");
   sampling.numbers("phases", &S::phases, {0.0, 0.2, 0.4, 0.6, 0.8}).range(0.0, 1.0, closed, open)
       .doc("ft (mod 1) of the snapshots, strictly increasing; ft = 0 at the mean position moving up");
   sampling.integer<I>("vdf_bins", &S::vdf_bins, 80).range(I{2}, I{100'000}).doc("c_x histogram bins");
-  sampling.number("vdf_cmax", &S::vdf_cmax, 5.0).range(0.0, 1e3, open).allowed("0 < value <= 1000")
+  sampling.number("vdf_cmax", &S::vdf_cmax, 5.0).range(0.0, 1e3, open)
       .doc("histogram range [−cmax, cmax]");
   sampling.integer<I>("energy_points_per_cycle", &S::energy_points_per_cycle, 5).range(I{1}, I{10'000})
       .doc("vibrated_bed: energy budget samples per cycle");
@@ -226,10 +226,10 @@ std::vector<Setting> make_rows() {
   sampling.integer<I>("phase_space_bins", &S::phase_space_bins, 120).range(I{2}, I{100'000})
       .doc("velocity bins of the (z, v_z) and (z, v_x) histograms");
   sampling.number("phase_space_vmax", &S::phase_space_vmax, 30.0).range(0.0, 1e6, open).unit("√(gσ)")
-      .allowed("value > 0 (sqrt(g sigma))").doc("their range [−vmax, vmax]");
+      .note("sqrt(g sigma)").doc("their range [−vmax, vmax]");
   // Checked against box.width in scene_check.
   sampling.number("lateral_column_width", &S::lateral_column_width, 10.0).range(0.0, 1e6, open).unit("σ")
-      .allowed("0 < value <= box.width (sigma)")
+      .note("sigma; at most box.width")
       .default_from([](const Scene& s) { return SettingValue(std::min(10.0, s.box.width)); },
                     "10, or `box.width` if narrower")
       .doc("wanted side of the columns of the lateral map (vibrated_bed), at most `box.width`: "
@@ -240,9 +240,9 @@ std::vector<Setting> make_rows() {
            "increasing; grains outside [first, last) are not counted");
 
   SectionRows<MdSection> md(rows, "md", &Scene::md);
-  md.number("collapse_time", &MdSection::collapse_time, 1e-5).range(0.0, 1.0).allowed("0 <= value <= 1")
+  md.number("collapse_time", &MdSection::collapse_time, 1e-5).range(0.0, 1.0)
       .doc("TC model t_c in internal time units (√(σ/g); periodic_cube σ/√T0); 0 disables");
-  md.number("rest_speed", &MdSection::rest_speed, 1e-3).range(0.0, 1.0).unit("√(gσ)").allowed("0 <= value <= 1")
+  md.number("rest_speed", &MdSection::rest_speed, 1e-3).range(0.0, 1.0).unit("√(gσ)")
       .doc("below this approach speed relative to the plate a grain rests on the plate and rides with it until "
            "the plate accelerates downward faster than g ([physics.md](physics.md)); shared by dsmc mode");
 
@@ -262,20 +262,20 @@ std::vector<Setting> make_rows() {
       .doc("close packing: pole of the diverging g0; a solution above it is rejected");
   hydro.integer<I>("grid_points", &H::grid_points, 400).range(I{8}, I{1'000'000})
       .doc("nodes, uniform in the log of the mass coordinate");
-  hydro.number("z_bottom", &H::z_bottom, 35.0).range(0.0, 1e7).unit("σ").allowed("0 <= value <= 1e7 (sigma)")
+  hydro.number("z_bottom", &H::z_bottom, 35.0).range(0.0, 1e7).unit("σ").note("sigma; below box.height")
       .doc("z0: where the boundary data apply; below `box.height`");
   hydro.number("z_top", &H::z_top, 300.0).range(0.0, 1e7, open).unit("σ")
-      .allowed("0 < value <= 1e7 (sigma; default box.height)")
+      .note("sigma; default box.height, at most box.height")
       .default_from([](const Scene& s) { return SettingValue(s.box.height); }, "`box.height`")
       .doc("top of the column, zero heat flux (the lid); above `z_bottom`, at most `box.height`");
   hydro.path("boundary_file", &H::boundary_file)
       .doc("an existing .h5 of a particle run, or \"\": boundary data from its time-averaged profile, T(z0) "
            "and the mass above z0");
   hydro.number("boundary_temperature", &H::boundary_temperature, 0.0).range(0.0, 1e12).unit("gσ")
-      .allowed("0 <= value (g sigma; 0 = from boundary_file)")
+      .note("g sigma; 0 = from boundary_file")
       .doc("T(z0); required (> 0) without `boundary_file`, must stay 0 with it");
   hydro.number("mass_above", &H::mass_above, 0.0).range(0.0, 1e9).unit("grains/σ²")
-      .allowed("0 <= value (grains per sigma^2; 0 = from boundary_file)")
+      .note("grains per sigma^2; 0 = from boundary_file")
       .doc("mass between z0 and z_top; required (> 0) without `boundary_file`, must stay 0 with it");
   hydro.choice("restitution_model", &H::restitution_model, kHydroRestitution, H::RestitutionModel::walton_average)
       .doc("the effective restitution that stands for friction: the Walton rule of `[grains]` averaged at "
@@ -301,33 +301,33 @@ std::vector<Setting> make_rows() {
   dsmc.choice("enskog_density", &D::enskog_density, kDsmcEnskogDensity, D::EnskogDensity::layer)
       .doc("where Enskog's g0 takes its density: the horizontal layer of cells or the cell alone");
   dsmc.number("time_step", &D::time_step, 0.0).range(0.0, 1e6).unit("plate periods (bed), τ0 (cube)")
-      .allowed("0 <= value (bed: plate periods, cube: tau0; 0 = auto)")
+      .note("bed: plate periods, cube: tau0; 0 = auto")
       .doc("time step; 0 = 0.02 (bed) / 0.05 (cube)");
-  dsmc.number("cell_height", &D::cell_height, 0.0).range(0.0, 1e7).unit("σ").allowed("0 <= value (sigma; 0 = auto)")
+  dsmc.number("cell_height", &D::cell_height, 0.0).range(0.0, 1e7).unit("σ").note("sigma; 0 = auto")
       .doc("collision-cell layer height, at most `box.height` (bed) / `box.width` (cube); 0 = 0.5 (bed) / λ0/4 "
            "(cube)");
   dsmc.number("cell_width", &D::cell_width, 0.0).range(0.0, 1e7).unit("σ")
-      .allowed("0 <= value (sigma; 0 = whole layers)")
+      .note("sigma; 0 = whole layers")
       .doc("lateral cell edge, at most `box.width`; 0 = whole layers (one cell across the periodic box)");
   dsmc.number("subcell_simulators", &D::subcell_simulators, 0.0).range(0.0, 1e9)
-      .allowed("0 <= value (simulators per sub-cell; 0 = off)")
+      .note("simulators per sub-cell; 0 = off")
       .doc("mean simulators per Boltzmann sub-cell (partner from the sub-cell); 0 = off");
-  dsmc.number("weight", &D::weight, 1.0).range(0.0, 1e9, open).allowed("value > 0 (grains per simulator)")
+  dsmc.number("weight", &D::weight, 1.0).range(0.0, 1e9, open).note("grains per simulator")
       .doc("grains per simulator; only 1 in dsmc and hybrid modes: the sampler would have to scale ν and the "
            "collision counts by the weight");
 
   SectionRows<HybridSection> hybrid(rows, "hybrid", &Scene::hybrid);
   hybrid.number("band_bottom", &B::band_bottom, 35.0).range(0.0, 1e7, open).unit("σ")
-      .allowed("value > 0 (sigma above the plate's mean position)")
+      .note("sigma above the plate's mean position")
       .doc("a DSMC grain below this height is handed to the MD (at the next exchange); at least "
            "`plate.amplitude` + 1, below `band_top`");
   hybrid.number("band_top", &B::band_top, 45.0).range(0.0, 1e7, open).unit("σ")
-      .allowed("value > 0 (sigma above the plate's mean position)")
+      .note("sigma above the plate's mean position")
       .doc("an MD grain above this height is handed to the DSMC (at the next exchange); at most `box.height` − 1");
   hybrid.number("exchange_interval", &B::exchange_interval, 0.1).range(0.0, 1e3, open).unit("plate periods")
-      .allowed("value > 0 (plate periods)").doc("time between exchanges (handovers happen at multiples of it)");
+      .note("plate periods").doc("time between exchanges (handovers happen at multiples of it)");
   hybrid.number("cross_cell_width", &B::cross_cell_width, 10.0).range(0.0, 1e7).unit("σ")
-      .allowed("0 <= value (sigma; 0 = whole layers)")
+      .note("sigma; 0 = whole layers")
       .doc("lateral side of the band's MD–DSMC collision cells, rounded to a whole number per box side (wider "
            "than the box: one); 0 = whole layers. Their height is `dsmc.cell_height`. Local cells let the cross "
            "collisions follow the frictional layer's convection");

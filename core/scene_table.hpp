@@ -1,5 +1,5 @@
 // The scene settings, one row per key: section, key, accessor into the Scene structs, type,
-// default, range, unit, the "allowed" text of messages and a one-line doc. Parsing, to_toml,
+// default, range, unit, the note messages add to the range and a one-line doc. Parsing, to_toml,
 // `shaker check` and docs/scene.md all walk these rows, so a new setting is one row plus its
 // struct member and its use.
 #pragma once
@@ -29,7 +29,7 @@ struct Setting {
   std::int64_t int_lo = 0, int_hi = 0;  // integer: lo <= value <= hi
   std::vector<std::string> options;     // choice: the names, in the order messages list them
   std::string unit;                     // for the docs; "" when dimensionless
-  std::string allowed;                  // number: the messages' "allowed" text ("" = the range)
+  std::string note;                     // number: said after the range in messages ("" = none)
   std::string doc;                      // one line for docs/scene.md
   SettingValue default_value;           // equals the struct's default member initialiser
   // A default that depends on keys read before this one (empty: default_value), and how the
