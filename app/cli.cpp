@@ -14,6 +14,7 @@
 #include "core/version.hpp"
 #include "coupling/driver.hpp"
 #include "coupling/dsmc_setup.hpp"
+#include "coupling/setup_check.hpp"
 
 namespace shaker {
 
@@ -147,6 +148,7 @@ int cli_main(const std::vector<std::string>& argv) {
       if (!a.output.empty() || a.force || a.stop_after >= 0)
         throw InputError("command line", cmd, "check takes only SCENE.toml and --set");
       const Scene s = load_scene(a.input, a.overrides);
+      require_setup(s);  // what run would refuse, check refuses too
       std::cout << check_report(s);
       // DSMC knobs against the scene's own figures (warnings only: the scene is valid).
       for (const std::string& w : knob_warnings(s)) std::cout << "# warning: " << w << "\n";
@@ -158,6 +160,7 @@ int cli_main(const std::vector<std::string>& argv) {
     opt.stop_after = a.stop_after;
     if (cmd == "run") {
       const Scene s = load_scene(a.input, a.overrides);
+      require_setup(s);
       opt.output = a.output.empty() ? default_output(a.input) : a.output;
       return run_scene(s, opt);
     }

@@ -17,8 +17,7 @@
 
 namespace shaker {
 
-void check_scene_consistency(const Scene& s, const std::set<std::string>& override_keys,
-                             Diagnostics& diags);  // scene_check.cpp
+void check_scene_consistency(const Scene& s, Diagnostics& diags);  // scene_check.cpp
 
 CollisionParams Scene::collision() const {
   CollisionParams p;
@@ -70,7 +69,8 @@ Scene parse_scene(const std::string& toml_text, const std::string& file,
   std::set<std::string> override_keys;
   scene_detail::apply_overrides(root, overrides, d, override_keys);
   Scene s = scene_detail::read_settings(root, file, override_keys, d);
-  check_scene_consistency(s, override_keys, d);
+  s.set_keys = override_keys;
+  check_scene_consistency(s, d);
   if (!d.empty()) d.raise();
   return s;
 }

@@ -5,6 +5,7 @@
 // documents it).
 #pragma once
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -158,6 +159,7 @@ struct Scene {
   DsmcSection dsmc;
   HybridSection hybrid;
   bool has_plate_section = false;
+  std::set<std::string> set_keys;  // keys given with --set: messages about them name --set
 
   CollisionParams collision() const;
 };

@@ -25,27 +25,33 @@ std::string fmt(double x, int prec = 6) {
 // in) stays silent: its complaint would be about a value nobody gave.
 class Checker {
  public:
-  Checker(const Scene& s, const std::set<std::string>& overrides, Diagnostics& d)
-      : s_(s), overrides_(overrides), refused_(d), d_(d) {}
+  Checker(const Scene& s, Diagnostics& d) : s_(s), refused_(d), d_(d) {}
   // keys: the key the problem is reported at, then every other key the check reads.
   void add(std::initializer_list<const char*> keys, const std::string& what) {
-    std::string from_set;
-    for (const char* k : keys) {
+    for (const char* k : keys)
       if (refused_.has_key(k)) return;
-      if (overrides_.count(k)) from_set += (from_set.empty() ? "" : ", ") + std::string(k);
-    }
-    const std::string first = *keys.begin();
-    if (from_set.empty()) d_.add(s_.file, first, what);
-    else if (from_set == first) d_.add("--set", first, what);
-    else d_.add("--set", first, what + "; from --set: " + from_set + ", the rest from " + s_.file);
+    add_cross_key(s_, d_, keys, what);
   }
 
  private:
   const Scene& s_;
-  const std::set<std::string>& overrides_;
   const Diagnostics refused_;  // the single-key problems, before any cross-key one
   Diagnostics& d_;
 };
+
+}  // namespace
+
+void add_cross_key(const Scene& s, Diagnostics& d, std::initializer_list<const char*> keys, const std::string& what) {
+  std::string from_set;
+  for (const char* k : keys)
+    if (s.set_keys.count(k)) from_set += (from_set.empty() ? "" : ", ") + std::string(k);
+  const std::string first = *keys.begin();
+  if (from_set.empty()) d.add(s.file, first, what);
+  else if (from_set == first) d.add("--set", first, what);
+  else d.add("--set", first, what + "; from --set: " + from_set + ", the rest from " + s.file);
+}
+
+namespace {
 
 // Cross-key checks of [hydro] (mode = "hydro" only); the files' contents are checked when read.
 void check_hydro(const Scene& s, Checker& c) {
@@ -255,8 +261,8 @@ void check_consistency(const Scene& s, Checker& c) {
 
 }  // namespace
 
-void check_scene_consistency(const Scene& s, const std::set<std::string>& override_keys, Diagnostics& d) {
-  Checker c(s, override_keys, d);
+void check_scene_consistency(const Scene& s, Diagnostics& d) {
+  Checker c(s, d);
   check_consistency(s, c);
 }
 

@@ -1,6 +1,9 @@
 // Cross-key checks of a scene and the derived figures `shaker check` prints.
 #pragma once
+#include <initializer_list>
 #include <string>
+
+#include "core/errors.hpp"
 
 #include "core/scene.hpp"
 
@@ -15,6 +18,10 @@ struct DerivedFigures {
   double cycles = 0;             // vibrated_bed: cycles run
   double grain_cycles = 0;       // N x cycles: the main cost driver
 };
+
+// Adds a problem that involves several keys, at the first of them, naming where their values
+// came from: the scene file, or --set when one of them was given there (Scene::set_keys).
+void add_cross_key(const Scene& s, Diagnostics& d, std::initializer_list<const char*> keys, const std::string& what);
 
 DerivedFigures derive_figures(const Scene& s);
 // Human-readable report: resolved scene plus derived figures and cost estimate.

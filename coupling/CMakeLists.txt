@@ -10,6 +10,7 @@ add_library(shaker_coupling
   md_setup.cpp
   dsmc_setup.cpp
   hybrid_setup.cpp
+  setup_check.cpp
   hybrid.cpp
 )
 add_library(shaker::coupling ALIAS shaker_coupling)

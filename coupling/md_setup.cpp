@@ -13,6 +13,25 @@
 
 namespace shaker {
 
+namespace {
+constexpr double kLatticeSpacing = 1.1;
+constexpr double kLatticeJitter = 0.5 * (kLatticeSpacing - 1.0) * 0.999;
+}  // namespace
+
+BedLattice bed_lattice(const Scene& s) {
+  BedLattice l;
+  const double a = kLatticeSpacing;
+  l.per_side = static_cast<std::int64_t>(std::floor(s.box.width / a));
+  const double per_layer = static_cast<double>(l.per_side) * static_cast<double>(l.per_side);
+  const double z0 = s.plate.amplitude + 0.5 + a;
+  l.ceiling = s.box.height - 0.5;
+  l.layers = per_layer > 0 ? static_cast<std::int64_t>(std::ceil(static_cast<double>(s.grains.count) / per_layer)) : 0;
+  l.top = z0 + static_cast<double>(std::max<std::int64_t>(l.layers - 1, 0)) * a + kLatticeJitter;
+  const double fit = std::floor((l.ceiling - kLatticeJitter - z0) / a) + 1.0;
+  l.most = fit > 0 ? static_cast<std::int64_t>(std::min(fit * per_layer, 9e18)) : 0;
+  return l;
+}
+
 double cube_collision_frequency(const Scene& s) {
   const double w = s.box.width;
   const double n = static_cast<double>(s.grains.count) / (w * w * w);
@@ -53,9 +72,9 @@ md::MDState md_initial_state(const Scene& s, const md::MDParams& p) {
   const bool rough = p.collision.rough();
   if (p.geometry == md::Geometry::vibrated_bed) {
     // Simple cubic lattice of spacing a > 1 with jitter (a - 1)/2 per axis: never overlapping.
-    const double a = 1.1;
+    const double a = kLatticeSpacing;
     const auto per_row = static_cast<std::size_t>(std::floor(p.width_x / a));
-    const double jitter = 0.5 * (a - 1.0) * 0.999;
+    const double jitter = kLatticeJitter;
     const double z0 = p.plate.amplitude + 0.5 + a;  // above the plate's highest point
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t layer = i / (per_row * per_row), in = i % (per_row * per_row);
