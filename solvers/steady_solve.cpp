@@ -40,6 +40,9 @@ void SolveRecord::append(const std::string& stage_name, const SolveResult& r) {
 
 namespace {
 
+// Relative error of the column's height above z_bottom that a solution at the lid may have.
+constexpr double kMaxTopError = 1e-3;
+
 std::string sci(double x) {
   char b[32];
   std::snprintf(b, sizeof b, "%.2e", x);
@@ -374,6 +377,15 @@ LidSolution solve_to_lid(const ModelParams& p, double z_top, const StrategySetti
     return pt;
   };
   auto finish = [&](const Point& pt, bool at_lid) {
+    // The result must meet its own target: a column that stops short of (or overshoots) z_top
+    // is not a solution at the lid, whatever the residual says.
+    if (at_lid && !(std::abs(pt.f) <= kMaxTopError)) {
+      throw SolverError("hydro: the column top lies at " + std::to_string(p.z_bottom + span * std::exp(pt.f)) +
+                            " sigma, not at z_top = " + std::to_string(z_top) + " (relative error " + sci(std::expm1(pt.f)) +
+                            " of the height above z_bottom, allowed " + sci(kMaxTopError) +
+                            "): not written; fewer hydro.grid_points or a smaller hydro.tolerance",
+                        total);
+    }
     LidSolution out;
     out.params = pt.q;
     out.u = pt.u;
@@ -391,7 +403,9 @@ LidSolution solve_to_lid(const ModelParams& p, double z_top, const StrategySetti
   // Relative height error to aim for: what the inner tolerance allows (smooth modes of the
   // solution are accurate to about 0.2 N^2 tol), but not below 1e-10.
   const double n2 = static_cast<double>(p.points) * static_cast<double>(p.points);
-  const double ztol = std::max(1e-10, 2.0 * n2 * s.newton.tolerance);
+  // On a fine grid with a loose tolerance that would accept a column far from the lid: the aim is
+  // capped well inside kMaxTopError, which the result must meet.
+  const double ztol = std::min(0.1 * kMaxTopError, std::max(1e-10, 2.0 * n2 * s.newton.tolerance));
   Point a = eval(l0, nullptr);
   if (std::abs(a.f) <= ztol) return finish(a, true);
   if (a.f < 0.0 && a.l <= l_min) return finish(a, false);
