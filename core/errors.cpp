@@ -6,10 +6,28 @@
 
 namespace shaker {
 
+// The text with control characters shown as \n, \t, \xNN, for messages.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else out += static_cast<char>(c);
+  }
+  return out;
+}
+
+// One line whatever the input held: a line break in a value or key would forge another line.
 std::string Diagnostic::format() const {
   std::string s = "error: " + file + ": ";
   if (!key.empty()) s += key + ": ";
-  return s + what;
+  return printable(s + what);
 }
 
 void Diagnostics::add(std::string file, std::string key, std::string what) {

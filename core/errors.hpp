@@ -18,6 +18,7 @@ struct Diagnostic {
 
 // Problems kept in full; a file of 10^6 bad keys must not print 10^6 lines.
 inline constexpr std::size_t kMaxDiagnostics = 20;
+inline constexpr std::size_t kMaxDiagnosticsLines = kMaxDiagnostics + 1;  // and the count of the rest
 
 class Diagnostics {
  public:
@@ -50,6 +51,9 @@ class InputError : public std::runtime_error {
   std::vector<Diagnostic> diags_;
   std::size_t dropped_ = 0;
 };
+
+// The text with control characters shown as \n, \t, \xNN (messages stay one line each).
+std::string printable(const std::string& s);
 
 // Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);

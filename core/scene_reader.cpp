@@ -259,23 +259,6 @@ class SectionReader {
   const std::set<std::string>* overrides_ = nullptr;
 };
 
-// The text with control characters shown as \n, \t, \xNN, for messages.
-std::string printable(const std::string& s) {
-  std::string out;
-  for (unsigned char c : s) {
-    if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c == '\t') out += "\\t";
-    else if (c < 0x20 || c == 0x7f) {
-      const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    } else out += static_cast<char>(c);
-  }
-  return out;
-}
-
 bool is_whole_number_text(const std::string& v) {
   std::size_t i = (!v.empty() && (v[0] == '+' || v[0] == '-')) ? 1 : 0;
   if (i >= v.size()) return false;

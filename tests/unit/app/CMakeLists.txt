@@ -9,3 +9,14 @@ add_test(NAME studies_smoke
   COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/studies_smoke.sh)
 set_tests_properties(studies_smoke PROPERTIES LABELS unit TIMEOUT 600)
+
+# A fuzz of the scene reader and --set through `shaker check` in-process (test_input_fuzz.cpp):
+# 200 fixed-seed cases in the unit label, 20000 in the validation label.
+add_executable(test_input_fuzz test_input_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/cli.cpp)
+target_include_directories(test_input_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(test_input_fuzz PRIVATE shaker::coupling shaker::core GTest::gtest GTest::gtest_main shaker_warnings)
+target_compile_definitions(test_input_fuzz PRIVATE SHAKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME input_fuzz_short COMMAND ${CMAKE_COMMAND} -E env SHAKER_FUZZ_CASES=200 $<TARGET_FILE:test_input_fuzz>)
+set_tests_properties(input_fuzz_short PROPERTIES LABELS unit TIMEOUT 120)
+add_test(NAME input_fuzz_long COMMAND ${CMAKE_COMMAND} -E env SHAKER_FUZZ_CASES=20000 $<TARGET_FILE:test_input_fuzz>)
+set_tests_properties(input_fuzz_long PROPERTIES LABELS validation TIMEOUT 1800)
