@@ -225,3 +225,20 @@ TEST(SteadyModel, DefaultToleranceIsReachableOnAnyGrid) {
   const LidSolution hot = solve_to_lid(p, 300.0, s);
   EXPECT_LE(hot.record.residual, 1e-12);
 }
+
+// A loose tolerance on a fine grid once let the lid iteration accept a column ending far from
+// z_top and call it converged: the result at the lid must meet its target, within the 1e-3
+// relative height error solve_to_lid promises (the iteration aims ten times closer).
+TEST(SteadyModel, LooseToleranceStillPlacesTheTopAtTheLid) {
+  ModelParams p;
+  p.closure.restitution = 0.6;
+  p.mass = 0.67;
+  p.bottom_temperature = 30.0;
+  p.z_bottom = 35.0;
+  p.points = 600;
+  StrategySettings s;
+  s.newton.tolerance = 5e-3;  // 2 N^2 tol = 3600: any column height would have been accepted
+  const LidSolution sol = solve_to_lid(p, 100.0, s);
+  ASSERT_TRUE(sol.at_lid);
+  EXPECT_NEAR(SteadyModel(sol.params).top_height(sol.u), 100.0, 1e-3 * (100.0 - 35.0));
+}
