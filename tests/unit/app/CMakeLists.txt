@@ -20,3 +20,9 @@ add_test(NAME input_fuzz_short COMMAND ${CMAKE_COMMAND} -E env SHAKER_FUZZ_CASES
 set_tests_properties(input_fuzz_short PROPERTIES LABELS unit TIMEOUT 120)
 add_test(NAME input_fuzz_long COMMAND ${CMAKE_COMMAND} -E env SHAKER_FUZZ_CASES=20000 $<TARGET_FILE:test_input_fuzz>)
 set_tests_properties(input_fuzz_long PROPERTIES LABELS validation TIMEOUT 1800)
+
+# End-to-end refusals of bad input (cli_input_test.sh).
+add_test(NAME cli_input
+  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_input_test.sh)
+set_tests_properties(cli_input PROPERTIES LABELS unit TIMEOUT 300)
