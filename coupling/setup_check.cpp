@@ -11,6 +11,7 @@
 #include "coupling/hybrid_setup.hpp"
 #include "coupling/md_setup.hpp"
 #include "md/cell_grid.hpp"
+#include "solvers/hydro_run.hpp"
 
 namespace shaker {
 
@@ -99,7 +100,16 @@ void check_sample_size(const Scene& s, Diagnostics& d) {
 }  // namespace
 
 void check_setup(const Scene& s, Diagnostics& d) {
-  if (s.scene.mode == Mode::hydro) return;
+  if (s.scene.mode == Mode::hydro) {
+    // The boundary and cooling files read, the closure's range and the backend, as run_hydro
+    // does before solving.
+    try {
+      (void)hydro::hydro_setup(s);
+    } catch (const InputError& e) {
+      for (const Diagnostic& x : e.diagnostics()) d.add(x.file, x.key, x.what);
+    }
+    return;
+  }
   const bool bed = s.scene.geometry == GeometryKind::vibrated_bed;
   if (bed) {
     check_lattice(s, d);

@@ -12,7 +12,7 @@ inline constexpr double kMaxMdCells = 1u << 28;             // MD cells (4 bytes
 inline constexpr double kMaxDsmcCells = 1e8;                // DSMC collision cells
 inline constexpr double kMaxSampleBytes = 4.0 * (1u << 30);  // profile, VDF, phase-space and lateral arrays
 
-// Adds the problems of the scene's mode (none for hydro, whose files are read when it runs).
+// Adds the problems of the scene's mode (hydro: its boundary and cooling files read and checked).
 void check_setup(const Scene& s, Diagnostics& d);
 // Throws InputError when check_setup finds anything.
 void require_setup(const Scene& s);

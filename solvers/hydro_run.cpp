@@ -215,16 +215,16 @@ HydroSetup hydro_setup(const Scene& scene) {
   s.strategy.continuation = continuation_of(h.continuation);
   s.strategy.pseudo_transient = h.fallback == HydroSection::Fallback::pseudo_transient;
   s.strategy.max_pseudo_steps = static_cast<int>(h.max_pseudo_steps);
+  if (!backend_available(s.strategy.backend))
+    throw InputError(scene.file, "hydro.backend",
+                     std::string("not part of this build (given \"") + to_string(s.strategy.backend) +
+                         "\", allowed: a backend enabled at configure time, SHAKER_WITH_SUNDIALS / SHAKER_WITH_PETSC)");
   return s;
 }
 
 int run_hydro(const Scene& scene, const HydroOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
   const HydroSetup setup = hydro_setup(scene);
-  if (!backend_available(setup.strategy.backend))
-    throw InputError(scene.file, "hydro.backend",
-                     std::string("not part of this build (given \"") + to_string(setup.strategy.backend) +
-                         "\", allowed: a backend enabled at configure time, SHAKER_WITH_SUNDIALS / SHAKER_WITH_PETSC)");
   const LidSolution sol = solve_to_lid(setup.model, setup.z_top, setup.strategy);
   const SteadyModel model(sol.params);
   const Profile pr = model.profile(sol.u);

@@ -38,6 +38,8 @@ struct HydroSetup {
   double effective_restitution = 1;
   std::string restitution_note;  // how it was obtained
 };
+// Reads the boundary and cooling files and checks what the solver needs (InputError otherwise):
+// `shaker check` calls it too, so that it refuses what a hydro run would before solving.
 HydroSetup hydro_setup(const Scene& scene);
 
 // Runs the scene (mode hydro). Returns 0; throws InputError (exit 2) for unusable input and
