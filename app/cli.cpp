@@ -28,6 +28,7 @@ const char* kMainHelp =
     "  shaker check SCENE.toml [--set KEY=VALUE]...\n"
     "  shaker resume CHECKPOINT.h5 [-o OUT.h5] [--force] [--quiet]\n"
     "  shaker --help | COMMAND --help | --version\n\n"
+    "Before any work, run checks the scene and options as `shaker check` does (see check --help).\n"
     "exit status: 0 success, 2 invalid input (scene, option, file), 1 any other failure or an\n"
     "interrupted run (a checkpoint is written; continue it with `shaker resume`).\n"
     "Scene keys: docs/scene.md. Output layout: docs/output.md.\n";
@@ -46,7 +47,13 @@ const char* kCheckHelp =
     "usage: shaker check SCENE.toml [--set KEY=VALUE]...\n\n"
     "Validates the scene; prints the resolved scene (defaults filled in) and derived figures\n"
     "(V_max, a_max/g, grains per area, layer depth, units, expected cost); in dsmc mode also\n"
-    "warnings about the [dsmc] knobs (time step, cells). Exit 0 when valid.\n";
+    "warnings about the [dsmc] knobs (time step, cells). Exit 0 when valid.\n\n"
+    "It applies every check `shaker run` applies before its first event: the scene file (a regular\n"
+    "file, at most 4 MiB, nested at most 16 levels), each key and --set value (one TOML value each),\n"
+    "the cross-key rules, the initial lattice below the lid, the cell grids and memory bounds, and in\n"
+    "hydro mode its input files. A refusal is exit 2 with lines `error: FILE: KEY: ...` (FILE is\n"
+    "--set for a value given there), at most 20 and a count of the rest. Details: docs/scene.md,\n"
+    "\"Checked before a run\".\n";
 
 const char* kResumeHelp =
     "usage: shaker resume CHECKPOINT.h5 [-o OUT.h5] [--force] [--quiet]\n\n"

@@ -29,4 +29,10 @@ std::string check_report(const Scene& s);
 
 constexpr double kRandomClosePacking = 0.64;
 
+// Bounds of a run's setup beyond which it would not fit in memory, checked before a run (and by
+// `shaker check`) in coupling/setup_check.cpp; docs/scene.md states them.
+inline constexpr double kMaxMdCells = 1u << 28;              // MD cells
+inline constexpr double kMaxDsmcCells = 1e8;                 // DSMC collision cells
+inline constexpr double kMaxSampleBytes = 4.0 * (1u << 30);  // profile arrays; the lateral map likewise
+
 }  // namespace shaker

@@ -7,6 +7,9 @@
 #include <limits>
 #include <map>
 
+#include "core/errors.hpp"
+#include "core/scene_check.hpp"
+#include "core/scene_reader.hpp"
 #include "core/scene_table.hpp"
 
 namespace shaker {
@@ -23,7 +26,8 @@ suggestion. Lengths are in grain diameters σ unless stated; σ itself is in met
 Hz, gravity in m/s². Internally shaker works in σ = m = g = 1 (time unit √(σ/g), velocity unit
 √(gσ)); the conversion happens once, in `core/units.cpp`. `shaker check SCENE.toml` prints the
 resolved scene and derived figures. `--set SECTION.KEY=VALUE` overrides a key with the same checks
-(VALUE is TOML; a bare word is taken as a string).
+(VALUE is one TOML value; a bare word is taken as a string). What is checked before a run: the
+last section.
 
 Each section's table gives a key's default, the values the key accepts on its own (brackets:
 closed ends, parentheses: open ends), its unit and its meaning. The cross-key checks at the end
@@ -67,9 +71,51 @@ vibrated_bed; `z_bottom` < `box.height`, `z_bottom` < `z_top` ≤ `box.height`; 
 `boundary_file` (and `boundary_temperature` = `mass_above` = 0) or both values > 0, with
 `mass_above` at most `grains.count / box.width²` and at most what fits between z_bottom and z_top at
 `max_volume_fraction`; `cooling_file` must exist with `restitution_model = "cooling_run"`;
-`linear_solver = "krylov"` needs `backend = "snes"`. When run: `z_bottom` must lie within the
-boundary file's profile with grains there in every sampled phase (exit 2 otherwise).
+`linear_solver = "krylov"` needs `backend = "snes"`; the boundary file is read (by `shaker check`
+too): `z_bottom` must lie within its profile with grains there in every sampled phase.
 )";
+
+std::string number_text(double x);
+
+// What is refused before a run, stated from the bounds the code checks.
+std::string checks_text() {
+  const auto mib = [](double b) { return std::to_string(static_cast<long long>(b / (1u << 20))) + " MiB"; };
+  const auto gib = [](double b) { return std::to_string(static_cast<long long>(b / (1u << 30))) + " GiB"; };
+  std::string s = R"(
+## Checked before a run
+
+`shaker check` and `shaker run` apply the same checks, all before a run's first event (or a hydro
+solve), and refuse with exit status 2 and one line per problem, `error: FILE: KEY: what is wrong
+(given VALUE, allowed ...)`: at most )";
+  s += std::to_string(kMaxDiagnostics) + R"( lines, then a count of the rest. FILE is the scene file,
+or `--set` when the value (or, for a cross-key problem, one of the values it reads) came from
+`--set`; a cross-key check that reads a value already refused stays silent (its default stands in,
+which nobody gave).
+
+- The scene file: a regular file (a directory, FIFO or device is refused) of at most )";
+  s += mib(static_cast<double>(scene_detail::kMaxSceneBytes)) + ",\n  nested at most " +
+       std::to_string(scene_detail::kMaxNesting) + R"( levels (tables, dotted keys, arrays, inline tables), valid TOML.
+- `--set KEY=VALUE`: KEY is SECTION.KEY, each at most once; VALUE is exactly one TOML value on one
+  line (a bare word without spaces or TOML punctuation is a string; anything else that does not
+  parse is refused, never cut short).
+- Every key: its type and the range in its table (messages state both limits); the cross-key
+  checks above.
+- The solvers' setup. On the vibrated bed in md, dsmc and hybrid modes the initial lattice (spacing
+  1.1σ, in layers above the plate's top) must stay half a grain below the lid; the MD's cell grid
+  has at most 65535 cells along an axis and )";
+  s += "2^" + std::to_string(static_cast<int>(std::log2(kMaxMdCells))) + " in all; the DSMC has at most " +
+       number_text(kMaxDsmcCells) + R"( collision cells; the profile arrays
+  (slabs × phases × blocks of cycles, each slab with its velocity, VDF and phase-space histograms)
+  and the lateral map take at most )";
+  s += gib(kMaxSampleBytes) + R"( each. In hydro mode the boundary and cooling files are read and
+  checked, and the backend must be part of the build.
+- Options: each at most once, but `--set`; `-o` names a file, not a folder.
+
+A result that contradicts its own targets is an error (exit 1, nothing written): hydro's column top
+must lie within 10⁻³ (relative to its height above `z_bottom`) of `z_top`.
+)";
+  return s;
+}
 
 // A number as the docs write it: shortest form, 10⁶ for large powers of ten, 1e-5 not 1e-05.
 std::string number_text(double x) {
@@ -152,7 +198,7 @@ std::string scene_reference_page() {
              " | " + row.doc + " |\n";
     }
   }
-  return out + kOutro;
+  return out + kOutro + checks_text();
 }
 
 }  // namespace shaker

@@ -4,13 +4,12 @@
 #pragma once
 #include "core/errors.hpp"
 #include "core/scene.hpp"
+#include "core/scene_check.hpp"
 
 namespace shaker {
 
-// Bounds beyond which a run would not fit in memory (docs/scene.md states them).
-inline constexpr double kMaxMdCells = 1u << 28;             // MD cells (4 bytes of heads each, and more)
-inline constexpr double kMaxDsmcCells = 1e8;                // DSMC collision cells
-inline constexpr double kMaxSampleBytes = 4.0 * (1u << 30);  // profile, VDF, phase-space and lateral arrays
+// The bounds checked (kMaxMdCells, kMaxDsmcCells, kMaxSampleBytes) are in core/scene_check.hpp,
+// whence docs/scene.md states them.
 
 // Adds the problems of the scene's mode (hydro: its boundary and cooling files read and checked).
 void check_setup(const Scene& s, Diagnostics& d);
