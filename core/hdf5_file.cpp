@@ -36,22 +36,24 @@ std::pair<std::string, std::string> split(const std::string& name) {
   return {slash == 0 ? "/" : name.substr(0, slash), name.substr(slash + 1)};
 }
 
+// where: the dataset's full name and the file, for messages ("/raw of out.h5").
 void write_dataset(hid_t file_group, const std::string& leaf, hid_t memtype, const void* data,
-                   const std::vector<std::size_t>& dims, std::size_t size) {
+                   const std::vector<std::size_t>& dims, std::size_t size, const std::string& where) {
   std::size_t total = 1;
   std::vector<hsize_t> hd;
   for (auto d : dims) {
     total *= d;
     hd.push_back(d);
   }
-  if (total != size) throw std::invalid_argument("HDF5: dataset " + leaf + ": dims do not match the data size");
-  const hid_t space = check_id(H5Screate_simple(static_cast<int>(hd.size()), hd.data(), nullptr), "dataspace");
+  if (total != size) throw std::invalid_argument("HDF5: dataset " + where + ": dims do not match the data size");
+  const hid_t space =
+      check_id(H5Screate_simple(static_cast<int>(hd.size()), hd.data(), nullptr), "dataspace of dataset " + where);
   const hid_t ds = H5Dcreate2(file_group, leaf.c_str(), memtype, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   H5Sclose(space);
-  check_id(ds, "create dataset " + leaf);
+  check_id(ds, "cannot create dataset " + where + " (disk full or file unwritable?)");
   const herr_t st = total ? H5Dwrite(ds, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
   H5Dclose(ds);
-  check(st, "write dataset " + leaf);
+  check(st, "cannot write dataset " + where + " (disk full or file unwritable?)");
 }
 
 }  // namespace
@@ -88,7 +90,7 @@ std::int64_t H5Writer::group(const std::string& name) {
       } else {
         g = H5Gcreate2(static_cast<hid_t>(file_), partial.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       }
-      check_id(g, "group " + partial);
+      check_id(g, "cannot create group " + partial + " of " + path_);
     }
     pos = next;
   }
@@ -100,7 +102,7 @@ void H5Writer::write(const std::string& name, const std::vector<double>& data,
   const auto [parent, leaf] = split(name);
   const hid_t g = static_cast<hid_t>(group(parent));
   try {
-    write_dataset(g, leaf, H5T_NATIVE_DOUBLE, data.data(), dims, data.size());
+    write_dataset(g, leaf, H5T_NATIVE_DOUBLE, data.data(), dims, data.size(), name + " of " + path_);
   } catch (...) {
     H5Gclose(g);
     throw;
@@ -113,7 +115,7 @@ void H5Writer::write(const std::string& name, const std::vector<std::uint64_t>& 
   const auto [parent, leaf] = split(name);
   const hid_t g = static_cast<hid_t>(group(parent));
   try {
-    write_dataset(g, leaf, H5T_NATIVE_UINT64, data.data(), dims, data.size());
+    write_dataset(g, leaf, H5T_NATIVE_UINT64, data.data(), dims, data.size(), name + " of " + path_);
   } catch (...) {
     H5Gclose(g);
     throw;
@@ -133,34 +135,34 @@ void H5Writer::attribute(const std::string& grp, const std::string& name, const 
   H5Sclose(space);
   H5Tclose(type);
   H5Gclose(g);
-  check(st, "attribute " + grp + ":" + name);
+  check(st, "cannot write attribute " + grp + ":" + name + " of " + path_);
 }
 
 template <class T>
-static void write_scalar_attr(hid_t g, const std::string& name, hid_t type, T value) {
+static void write_scalar_attr(hid_t g, const std::string& name, hid_t type, T value, const std::string& where) {
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t a = H5Acreate2(g, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
   const herr_t st = a >= 0 ? H5Awrite(a, type, &value) : -1;
   if (a >= 0) H5Aclose(a);
   H5Sclose(space);
-  check(st, "attribute " + name);
+  check(st, "cannot write attribute " + where);
 }
 
 void H5Writer::attribute(const std::string& grp, const std::string& name, double value) {
   const hid_t g = static_cast<hid_t>(group(grp));
-  write_scalar_attr(g, name, H5T_NATIVE_DOUBLE, value);
+  write_scalar_attr(g, name, H5T_NATIVE_DOUBLE, value, grp + ":" + name + " of " + path_);
   H5Gclose(g);
 }
 
 void H5Writer::attribute(const std::string& grp, const std::string& name, std::int64_t value) {
   const hid_t g = static_cast<hid_t>(group(grp));
-  write_scalar_attr(g, name, H5T_NATIVE_INT64, value);
+  write_scalar_attr(g, name, H5T_NATIVE_INT64, value, grp + ":" + name + " of " + path_);
   H5Gclose(g);
 }
 
 void H5Writer::commit() {
-  check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL), "flush");
-  check(H5Fclose(static_cast<hid_t>(file_)), "close");
+  check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL), "cannot flush " + path_ + " (disk full?)");
+  check(H5Fclose(static_cast<hid_t>(file_)), "cannot close " + path_ + " (disk full?)");
   file_ = -1;
   std::error_code ec;
   fs::rename(tmp_, path_, ec);  // atomic on one file system

@@ -90,3 +90,17 @@ TEST_F(Hdf5, ReaderErrors) {
   EXPECT_THROW(H5Reader r(txt), InputError);
   EXPECT_THROW(H5Writer("/nonexistent-dir/x.h5", true), InputError);
 }
+
+// A failed write names the dataset and the file ("HDF5: write dataset raw" said neither).
+TEST_F(Hdf5, FailedWriteNamesDatasetAndFile) {
+  const std::string path = temp_dir() + "/named.h5";
+  H5Writer w(path, true);
+  w.write("/raw/x", std::vector<double>{1.0});
+  try {
+    w.write("/raw/x", std::vector<double>{2.0});  // exists already: H5Dcreate fails
+    ADD_FAILURE() << "second write of /raw/x accepted";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("/raw/x of " + path), std::string::npos) << what;
+  }
+}
