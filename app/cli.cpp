@@ -82,6 +82,9 @@ Args parse(const std::vector<std::string>& a) {
   auto output = [&](const std::string& v, const std::string& given) {
     once("-o", given == "-o" || given == "--output" ? given + " " + v : given);
     if (v.empty()) throw InputError("command line", "-o", "needs a file path (given \"\")");
+    if (v[0] == '-')  // "-o --force": the option was meant, not a file of that name
+      throw InputError("command line", "-o", "needs a file path (given \"" + v + "\", an option; for a file of that name write ./" +
+                                                 v + ")");
     // A folder is not a result file (the output checks of the run come later; this names the
     // mistake rather than calling it an existing file).
     std::error_code ec;

@@ -26,6 +26,9 @@ class Diagnostics {
   bool empty() const { return items_.empty(); }
   const std::vector<Diagnostic>& items() const { return items_; }  // the first kMaxDiagnostics
   std::size_t dropped() const { return dropped_; }                 // problems past those
+  // Counts key as refused without a message: a misspelt key or section meant it, so its default
+  // is no one's value either.
+  void mark(const std::string& key) { keys_.insert(key); }
   // True when a problem was reported for this dotted key (or its section, for "sec.key").
   bool has_key(const std::string& key) const;
   std::string format() const;  // one line per problem, then the count of the rest

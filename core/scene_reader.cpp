@@ -96,6 +96,12 @@ class SectionReader {
                    " <= value <= " + std::to_string(hi) + ")");
       return def;
     }
+    if (auto f = n->as_floating_point(); f && std::isfinite(f->get()) && std::floor(f->get()) == f->get()) {
+      bad(key, "must be written as a whole number, without a point or exponent (given " + describe(*n) + where(*n) +
+                   ", e.g. " + std::to_string(static_cast<std::int64_t>(f->get())) + "; allowed " + std::to_string(lo) +
+                   " <= value <= " + std::to_string(hi) + ")");
+      return def;
+    }
     if (!i) {
       bad(key, "must be a whole number (given " + describe(*n) + where(*n) + ", allowed " +
                    std::to_string(lo) + " <= value <= " + std::to_string(hi) + ")");
@@ -219,6 +225,7 @@ class SectionReader {
       const std::string key(k.str());
       if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
       const std::string near = nearest(key, known_);
+      if (!near.empty()) d_.mark(section_ + "." + near);
       d_.add(file_of(key), section_ + "." + key,
              "unknown key (given " + describe(v) + where(v) + ", allowed keys of [" + section_ +
                  "]: " + list(known_) + ")" +
@@ -456,6 +463,7 @@ Scene read_settings(const toml::table& root, const std::string& file, const std:
     const std::string key(k.str());
     if (std::find(sections.begin(), sections.end(), key) == sections.end()) {
       const std::string near = nearest(key, sections);
+      if (!near.empty()) d.mark(near);
       d.add(file, key, "unknown section (given " + describe(v) + where(v) + ", allowed: " + listed + ")" +
                            (near.empty() ? "" : "; did you mean \"" + near + "\"?"));
     } else if (!v.is_table()) {

@@ -85,6 +85,9 @@ expect_status 2 "two -o" -- "$SHAKER" run "$tiny" -o a.h5 -o b.h5 --quiet
 expect_err '^error: command line: -o: given twice' "two -o message"
 expect_status 2 "two --force" -- "$SHAKER" run "$tiny" --force --force --quiet
 expect_err '^error: command line: --force: given twice' "two --force message"
+expect_status 2 "-o followed by an option" -- "$SHAKER" run "$tiny" -o --force --quiet
+expect_err '^error: command line: -o: needs a file path \(given "--force", an option' "-o option message"
+[ ! -e ./--force ] && ok || bad "no file named --force"
 mkdir -p outdir
 expect_status 2 "-o a folder" -- "$SHAKER" run "$tiny" -o outdir/ --quiet
 expect_err '^error: outdir/: output path is a directory' "-o folder message"

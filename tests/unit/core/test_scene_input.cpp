@@ -159,3 +159,18 @@ TEST(SceneInput, NoSecondErrorAfterARefusedValue) {
                                                        {"scene.mode", "hybrid"}});
   EXPECT_EQ(s.diagnostics().size(), 1u) << s.what();
 }
+
+TEST(SceneInput, NoSecondErrorAfterAMisspeltKeyOrSection) {
+  // [grain] meant [grains]: the default count (8333) is no one's, so "do not fit" would be false.
+  const InputError e = refusal("[grain]\ncount = 5\n[box]\nwidth = 4\nheight = 10\n");
+  ASSERT_EQ(e.diagnostics().size(), 1u) << e.what();
+  EXPECT_NE(e.diagnostics()[0].what.find("did you mean \"grains\""), std::string::npos);
+  const InputError k = refusal("[grains]\ncont = 5\n[box]\nwidth = 4\nheight = 10\n");
+  ASSERT_EQ(k.diagnostics().size(), 1u) << k.what();
+  EXPECT_EQ(k.diagnostics()[0].key, "grains.cont");
+}
+
+TEST(SceneInput, WholeNumberWrittenAsRealIsExplained) {
+  EXPECT_TRUE(mentions(refusal(kBed, {{"grains.count", "1e3"}}), "--set", "grains.count",
+                       "written as a whole number, without a point or exponent (given 1000.0, e.g. 1000;"));
+}
