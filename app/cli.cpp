@@ -5,6 +5,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <new>
 #include <set>
 
@@ -113,6 +114,9 @@ Args parse(const std::vector<std::string>& a) {
         std::size_t pos = 0;
         r.stop_after = std::stoll(v, &pos);
         if (pos != v.size() || r.stop_after < 0) throw std::invalid_argument(v);
+      } catch (const std::out_of_range&) {
+        throw InputError("command line", "--stop-after", "out of range (given \"" + v + "\", allowed 0 <= value <= " +
+                                                             std::to_string(std::numeric_limits<std::int64_t>::max()) + ")");
       } catch (const std::exception&) {
         throw InputError("command line", "--stop-after", "must be a whole number >= 0 (given \"" + v + "\")");
       }

@@ -105,8 +105,8 @@ which nobody gave).
   has at most 65535 cells along an axis and )";
   s += "2^" + std::to_string(static_cast<int>(std::log2(kMaxMdCells))) + " in all; the DSMC has at most " +
        number_text(kMaxDsmcCells) + R"( collision cells; the profile arrays
-  (slabs × phases × blocks of cycles, each slab with its velocity, VDF and phase-space histograms)
-  and the lateral map take at most )";
+  (slabs × phases × blocks of cycles, each slab with its velocity, VDF and phase-space histograms),
+  the lateral map, and the schedule of stops with its energy series take at most )";
   s += gib(kMaxSampleBytes) + R"( each. In hydro mode the boundary and cooling files are read and
   checked, and the backend must be part of the build.
 - Options: each at most once, but `--set`; `-o` names a file, not a folder.

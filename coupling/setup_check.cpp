@@ -1,5 +1,6 @@
 // Refusals of the solvers' setup found from the scene: the initial lattice below the lid, the
-// MD's and the DSMC's cell grids (as the engines build them) and the measurement arrays' size.
+// MD's and the DSMC's cell grids (as the engines build them), the measurement arrays' and the
+// schedule's size, and hydro's input files.
 #include "coupling/setup_check.hpp"
 
 #include <cmath>
@@ -97,6 +98,22 @@ void check_sample_size(const Scene& s, Diagnostics& d) {
   }
 }
 
+// The schedule (every stop, computed up front) and the energy series recorded at its energy
+// points: a long run with many energy points per cycle would exhaust memory at the start.
+void check_schedule_size(const Scene& s, Diagnostics& d) {
+  const double cycles = static_cast<double>(s.run.transient_cycles) + static_cast<double>(s.run.sample_cycles);
+  const double energy = cycles * static_cast<double>(s.sampling.energy_points_per_cycle);
+  const double stops = cycles + energy + static_cast<double>(s.run.sample_cycles) * static_cast<double>(s.sampling.phases.size());
+  const double bytes = stops * 32.0 + energy * 8.0 * 16.0;
+  if (!(bytes <= kMaxSampleBytes)) {
+    add_cross_key(s, d, {"run.transient_cycles", "run.sample_cycles", "sampling.energy_points_per_cycle", "sampling.phases"},
+                  "the run's schedule and energy series would not fit in memory (given " + fmt(cycles) + " cycles x " +
+                      std::to_string(s.sampling.energy_points_per_cycle) + " energy points: about " +
+                      fmt(bytes / (1u << 30)) + " GiB, allowed at most " + fmt(kMaxSampleBytes / (1u << 30)) +
+                      " GiB: fewer cycles, or fewer energy points per cycle)");
+  }
+}
+
 }  // namespace
 
 void check_setup(const Scene& s, Diagnostics& d) {
@@ -114,6 +131,7 @@ void check_setup(const Scene& s, Diagnostics& d) {
   if (bed) {
     check_lattice(s, d);
     check_sample_size(s, d);
+    check_schedule_size(s, d);
   }
   if (s.scene.mode == Mode::md) check_md_cells(s, md_params(s), d);
   if (s.scene.mode == Mode::dsmc) check_dsmc_cells(s, dsmc_params(s), d);

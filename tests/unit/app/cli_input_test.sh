@@ -71,6 +71,8 @@ expect_status 2 "DSMC cells too many" -- "$SHAKER" check "$tiny" --set scene.mod
 expect_err '^error: --set: dsmc.cell_height: too many DSMC collision cells' "DSMC cells message"
 expect_status 2 "blocks too many" -- "$SHAKER" check "$tiny" --set run.sample_cycles=100000000 --set run.block_cycles=1
 expect_err 'the profiles would not fit in memory' "profile memory message"
+expect_status 2 "schedule too long" -- "$SHAKER" check "$tiny" --set run.sample_cycles=100000000 --set run.transient_cycles=100000000 --set run.block_cycles=1000000
+expect_err '^error: --set: run.transient_cycles: the run.s schedule and energy series would not fit in memory' "schedule memory message"
 
 # Class 5: limits stated, sources named, no false second error.
 expect_status 2 "frequency above its limit" -- "$SHAKER" check "$tiny" --set plate.frequency=2e7
