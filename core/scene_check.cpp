@@ -74,7 +74,7 @@ void check_hydro(const Scene& s, Checker& c) {
   if (!h.boundary_file.empty()) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(h.boundary_file, ec)) {
-      c.add({"hydro.boundary_file"}, "boundary file missing (given \"" + h.boundary_file +
+      c.add({"hydro.boundary_file"}, "boundary file missing or not a regular file (given \"" + h.boundary_file +
                                           "\", allowed the .h5 output of a particle run, or \"\" to use "
                                           "hydro.boundary_temperature and hydro.mass_above)");
     }
@@ -106,7 +106,7 @@ void check_hydro(const Scene& s, Checker& c) {
   if (h.restitution_model == HydroSection::RestitutionModel::cooling_run) {
     std::error_code ec;
     if (h.cooling_file.empty() || !std::filesystem::is_regular_file(h.cooling_file, ec)) {
-      c.add({"hydro.cooling_file", "hydro.restitution_model"}, "cooling run missing (given \"" + h.cooling_file +
+      c.add({"hydro.cooling_file", "hydro.restitution_model"}, "cooling run missing or not a regular file (given \"" + h.cooling_file +
                                          "\", allowed the .h5 output of a periodic_cube run; needed by "
                                          "restitution_model = \"cooling_run\")");
     }
