@@ -5,7 +5,9 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <new>
+#include <set>
 
 #include "core/errors.hpp"
 #include "core/scene.hpp"
@@ -13,6 +15,7 @@
 #include "core/version.hpp"
 #include "coupling/driver.hpp"
 #include "coupling/dsmc_setup.hpp"
+#include "coupling/setup_check.hpp"
 
 namespace shaker {
 
@@ -26,6 +29,7 @@ const char* kMainHelp =
     "  shaker check SCENE.toml [--set KEY=VALUE]...\n"
     "  shaker resume CHECKPOINT.h5 [-o OUT.h5] [--force] [--quiet]\n"
     "  shaker --help | COMMAND --help | --version\n\n"
+    "Before any work, run checks the scene and options as `shaker check` does (see check --help).\n"
     "exit status: 0 success, 2 invalid input (scene, option, file), 1 any other failure or an\n"
     "interrupted run (a checkpoint is written; continue it with `shaker resume`).\n"
     "Guarantees (run and resume): every output path is checked and locked before the first event;\n"
@@ -57,7 +61,13 @@ const char* kCheckHelp =
     "usage: shaker check SCENE.toml [--set KEY=VALUE]...\n\n"
     "Validates the scene; prints the resolved scene (defaults filled in) and derived figures\n"
     "(V_max, a_max/g, grains per area, layer depth, units, expected cost); in dsmc mode also\n"
-    "warnings about the [dsmc] knobs (time step, cells). Exit 0 when valid.\n";
+    "warnings about the [dsmc] knobs (time step, cells). Exit 0 when valid.\n\n"
+    "It applies every check `shaker run` applies before its first event: the scene file (a regular\n"
+    "file, at most 4 MiB, nested at most 16 levels), each key and --set value (one TOML value each),\n"
+    "the cross-key rules, the initial lattice below the lid, the cell grids and memory bounds, and in\n"
+    "hydro mode its input files. A refusal is exit 2 with lines `error: FILE: KEY: ...` (FILE is\n"
+    "--set for a value given there), at most 20 and a count of the rest. Details: docs/scene.md,\n"
+    "\"Checked before a run\".\n";
 
 const char* kResumeHelp =
     "usage: shaker resume CHECKPOINT.h5 [-o OUT.h5] [--force] [--quiet]\n\n"
@@ -79,6 +89,26 @@ struct Args {
 Args parse(const std::vector<std::string>& a) {
   Args r;
   r.command = a.at(0);
+  // Every option but --set at most once: with two -o, which one was meant?
+  std::set<std::string> seen;
+  auto once = [&](const std::string& name, const std::string& given) {
+    if (!seen.insert(name).second)
+      throw InputError("command line", name, "given twice (second: \"" + given + "\", allowed once)");
+  };
+  auto output = [&](const std::string& v, const std::string& given) {
+    once("-o", given == "-o" || given == "--output" ? given + " " + v : given);
+    if (v.empty()) throw InputError("command line", "-o", "needs a file path (given \"\")");
+    if (v[0] == '-')  // "-o --force": the option was meant, not a file of that name
+      throw InputError("command line", "-o", "needs a file path (given \"" + v + "\", an option; for a file of that name write ./" +
+                                                 v + ")");
+    // A folder is not a result file (the output checks of the run come later; this names the
+    // mistake rather than calling it an existing file).
+    std::error_code ec;
+    if (v.back() == '/' || std::filesystem::is_directory(v, ec))
+      throw InputError(v, "", "output path is a directory (given -o " + v + ", allowed a file path, e.g. " +
+                                  (std::filesystem::path(v) / "out.h5").lexically_normal().string() + ")");
+    return v;
+  };
   for (std::size_t i = 1; i < a.size(); ++i) {
     const std::string& x = a[i];
     auto value = [&](const char* opt) -> std::string {
@@ -86,19 +116,23 @@ Args parse(const std::vector<std::string>& a) {
       return a[++i];
     };
     if (x == "-h" || x == "--help") r.help = true;
-    else if (x == "-o" || x == "--output") r.output = value("-o");
-    else if (x.rfind("--output=", 0) == 0) r.output = x.substr(9);
+    else if (x == "-o" || x == "--output") r.output = output(value("-o"), x);
+    else if (x.rfind("--output=", 0) == 0) r.output = output(x.substr(9), x);
     else if (x == "--set") r.overrides.push_back(parse_override(value("--set")));
     else if (x.rfind("--set=", 0) == 0) r.overrides.push_back(parse_override(x.substr(6)));
-    else if (x == "--force") r.force = true;
-    else if (x == "--quiet" || x == "-q") r.quiet = true;
+    else if (x == "--force") once("--force", x), r.force = true;
+    else if (x == "--quiet" || x == "-q") once("--quiet", x), r.quiet = true;
     else if (x == "--stop-after" || x == "--interrupt-after") {
+      once(x.c_str(), x);
       const std::string v = value(x.c_str());
       std::int64_t& n = x == "--stop-after" ? r.stop_after : r.interrupt_after;
       try {
         std::size_t pos = 0;
         n = std::stoll(v, &pos);
         if (pos != v.size() || n < 0) throw std::invalid_argument(v);
+      } catch (const std::out_of_range&) {
+        throw InputError("command line", x, "out of range (given \"" + v + "\", allowed 0 <= value <= " +
+                                                std::to_string(std::numeric_limits<std::int64_t>::max()) + ")");
       } catch (const std::exception&) {
         throw InputError("command line", x, "must be a whole number >= 0 (given \"" + v + "\")");
       }
@@ -144,6 +178,7 @@ int cli_main(const std::vector<std::string>& argv) {
       if (!a.output.empty() || a.force || a.stop_after >= 0 || a.interrupt_after >= 0)
         throw InputError("command line", cmd, "check takes only SCENE.toml and --set");
       const Scene s = load_scene(a.input, a.overrides);
+      require_setup(s);  // what run would refuse, check refuses too
       std::cout << check_report(s);
       // DSMC knobs against the scene's own figures (warnings only: the scene is valid).
       for (const std::string& w : knob_warnings(s)) std::cout << "# warning: " << w << "\n";
@@ -156,6 +191,7 @@ int cli_main(const std::vector<std::string>& argv) {
     opt.interrupt_after = a.interrupt_after;
     if (cmd == "run") {
       const Scene s = load_scene(a.input, a.overrides);
+      require_setup(s);
       opt.output = a.output.empty() ? default_output(a.input) : a.output;
       return run_scene(s, opt);
     }
@@ -163,7 +199,7 @@ int cli_main(const std::vector<std::string>& argv) {
     opt.output = a.output;
     return resume_run(a.input, opt);
   } catch (const InputError& e) {
-    for (const auto& d : e.diagnostics()) std::cerr << d.format() << "\n";
+    std::cerr << e.report() << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "error: out of memory\n";

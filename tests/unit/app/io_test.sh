@@ -73,7 +73,7 @@ expect_status 2 "missing output folder" -- "$SHAKER" run "$R/tiny.toml" -o nodir
 expect_err '^error: nodir/x.h5: the output folder nodir does not exist' "missing folder message"
 no_progress "missing output folder"
 expect_status 2 "output is a directory" -- "$SHAKER" run "$R/tiny.toml" -o empty
-expect_err '^error: empty: the output path is a directory' "directory message"
+expect_err '^error: empty: output path is a directory' "directory message"
 no_progress "output is a directory"
 expect_status 2 "output is a device, with --force" -- "$SHAKER" run "$R/tiny.toml" -o /dev/null --force
 expect_err '^error: /dev/null: the output path is not a regular file.*--force replaces only regular files' "device message"
