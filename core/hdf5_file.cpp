@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -65,12 +66,22 @@ void write_dataset(hid_t file_group, const std::string& leaf, hid_t memtype, con
 }  // namespace
 
 std::uint64_t digest_item(const std::string& name, const void* data, std::size_t bytes) {
+  constexpr std::uint64_t kPrime = 1099511628211ULL;
   std::uint64_t h = 14695981039346656037ULL;
-  auto add = [&](const unsigned char* p, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ULL;
+  auto add_bytes = [&](const unsigned char* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * kPrime;
   };
-  add(reinterpret_cast<const unsigned char*>(name.c_str()), name.size() + 1);
-  add(static_cast<const unsigned char*>(data), bytes);
+  add_bytes(reinterpret_cast<const unsigned char*>(name.c_str()), name.size() + 1);
+  // The data a 64-bit word at a time (a byte at a time made checkpoints measurably slower); any
+  // change of one word still changes the digest, as each step is a bijection of h.
+  const auto* p = static_cast<const unsigned char*>(data);
+  const std::size_t words = bytes / 8;
+  for (std::size_t i = 0; i < words; ++i) {
+    std::uint64_t w;
+    std::memcpy(&w, p + 8 * i, 8);
+    h = (h ^ w) * kPrime;
+  }
+  add_bytes(p + 8 * words, bytes - 8 * words);
   return h;
 }
 

@@ -50,7 +50,8 @@ class H5Writer {
   std::uint64_t digest_ = 0;
 };
 
-// One item's share of a digest: FNV-1a 64 over name, a NUL and the bytes.
+// One item's share of a digest: FNV-1a 64 over the name and a NUL byte by byte, then over the data
+// in native 64-bit words, and its last bytes one by one.
 std::uint64_t digest_item(const std::string& name, const void* data, std::size_t bytes);
 
 class H5Reader {

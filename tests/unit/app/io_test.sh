@@ -218,12 +218,18 @@ expect_err '^error: k.checkpoint.h5: checkpoint.checksum: ' "edited checkpoint m
 # (c) the same edit with the checksum made to fit: the state is checked against the scene
 $PY - <<'PYEOF' && ok || bad "refit the checksum"
 # The checksum (core/hdf5_file.cpp digest_item): sum mod 2^64 over every item but the checksum of
-# FNV-1a 64 over the item's name ("/path" or "/group:attribute"), a NUL and its native bytes.
+# FNV-1a 64 over the item's name ("/path" or "/group:attribute") and a NUL, then its native bytes
+# as little-endian 64-bit words and the last few bytes one by one.
 import h5py, numpy as np
 def fnv(name, data):
-    h = 14695981039346656037
-    for b in name.encode() + b"\0" + data:
-        h = ((h ^ b) * 1099511628211) & (2**64 - 1)
+    h, m = 14695981039346656037, 2**64 - 1
+    for b in name.encode() + b"\0":
+        h = ((h ^ b) * 1099511628211) & m
+    n = len(data) // 8
+    for w in np.frombuffer(data[:8 * n], dtype="<u8").tolist():
+        h = ((h ^ w) * 1099511628211) & m
+    for b in data[8 * n:]:
+        h = ((h ^ b) * 1099511628211) & m
     return h
 def raw(v):
     return v if isinstance(v, bytes) else v.encode() if isinstance(v, str) else np.asarray(v).tobytes()
