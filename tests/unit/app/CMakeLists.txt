@@ -1,32 +1,26 @@
 # End-to-end tests of the shaker executable (exit codes, messages, files).
-add_test(NAME cli_end_to_end
-  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)
-set_tests_properties(cli_end_to_end PROPERTIES LABELS unit TIMEOUT 300)
+
+# A bash script of this folder run against the built shaker (label unit).
+function(shaker_script_test name script timeout)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+  set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT ${timeout})
+endfunction()
+
+shaker_script_test(cli_end_to_end cli_test.sh 300)
 
 # The paper studies end to end on short runs (python scripts included).
-add_test(NAME studies_smoke
-  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/studies_smoke.sh)
-set_tests_properties(studies_smoke PROPERTIES LABELS unit TIMEOUT 600)
+shaker_script_test(studies_smoke studies_smoke.sh 600)
 
 # The automatic hybrid band through the CLI (placement written out, resume mid-pilot).
-add_test(NAME auto_band_end_to_end
-  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/auto_band_test.sh)
-set_tests_properties(auto_band_end_to_end PROPERTIES LABELS unit TIMEOUT 300)
+shaker_script_test(auto_band_end_to_end auto_band_test.sh 300)
 
 # Output paths, locks, signals inside advances, checkpoint integrity (exit codes, files left).
-add_test(NAME io_end_to_end
-  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/io_test.sh)
-set_tests_properties(io_end_to_end PROPERTIES LABELS unit TIMEOUT 300)
+shaker_script_test(io_end_to_end io_test.sh 300)
 
 # Every command-line message, the default output name and --stop-after.
-add_test(NAME cli_messages
-  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_messages_test.sh)
-set_tests_properties(cli_messages PROPERTIES LABELS unit TIMEOUT 120)
+shaker_script_test(cli_messages cli_messages_test.sh 120)
 
 # A fuzz of the scene reader and --set through `shaker check` in-process (test_input_fuzz.cpp):
 # 200 fixed-seed cases in the unit label, 20000 in the validation label.
@@ -40,7 +34,4 @@ add_test(NAME input_fuzz_long COMMAND ${CMAKE_COMMAND} -E env SHAKER_FUZZ_CASES=
 set_tests_properties(input_fuzz_long PROPERTIES LABELS validation TIMEOUT 1800)
 
 # End-to-end refusals of bad input (cli_input_test.sh).
-add_test(NAME cli_input
-  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
-          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_input_test.sh)
-set_tests_properties(cli_input PROPERTIES LABELS unit TIMEOUT 300)
+shaker_script_test(cli_input cli_input_test.sh 300)

@@ -4,13 +4,7 @@
 # and resumed from its checkpoint equals an uninterrupted one.
 set -u
 : "${SHAKER:?}" "${SRC:?}"
-PY=/usr/bin/python3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fails=0; passes=0
-ok() { passes=$((passes + 1)); }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$SRC/tests/unit/app/testlib.sh"
 scene="$SRC/tests/regression/tiny_auto_band.toml"
 
 "$SHAKER" check "$scene" > check.txt 2>&1 && ok || bad "check of the auto-band scene"
@@ -58,5 +52,4 @@ with h5py.File('manual.h5', 'r') as f:
 [ $? -eq 2 ] && grep -q 'hybrid.band_bottom: used only with hybrid.band = "manual"' err.txt && [ ! -e refused.h5 ] \
   && ok || bad "band_bottom with the auto band refused"
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -4,20 +4,8 @@
 # `check` must refuse because `run` would. Every refusal: exit 2, "error: FILE: KEY" lines.
 set -u
 : "${SHAKER:?}" "${SRC:?}"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fails=0; passes=0
-ok() { passes=$((passes + 1)); }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
-expect_status() {  # expect_status CODE DESCRIPTION -- command...
-  local want=$1 what=$2; shift 3
-  timeout 60 "$@" >out.txt 2>err.txt; local got=$?
-  if [ "$got" -eq "$want" ]; then ok; else bad "$what: exit $got, wanted $want"; sed 's/^/    /' err.txt | head -5; fi
-}
-expect_err() {  # expect_err PATTERN DESCRIPTION
-  if grep -qE -- "$1" err.txt; then ok; else bad "$2: stderr lacks /$1/"; sed 's/^/    /' err.txt | head -5; fi
-}
+EXPECT_TIMEOUT=60  # a refusal is immediate; a hang would be the bug
+. "$SRC/tests/unit/app/testlib.sh"
 tiny="$SRC/tests/regression/tiny.toml"
 
 # Class 4: only regular files are scenes (a directory used to run the default scene; a FIFO
@@ -95,5 +83,4 @@ expect_status 2 "-o a folder" -- "$SHAKER" run "$tiny" -o outdir/ --quiet
 expect_err '^error: outdir/: output path is a directory' "-o folder message"
 [ -z "$(ls outdir)" ] && ok || bad "nothing written into the folder"
 
-echo "cli_input_test: $passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -5,10 +5,7 @@
 # the working directory).
 set -u
 : "${SHAKER:?}" "${SRC:?}"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fails=0; passes=0
+. "$SRC/tests/unit/app/testlib.sh"
 # expect CODE STDERR-LINE -- command...: the exit status and the whole of stderr, one line (blank
 # lines aside: an interrupted --quiet run ends the progress line it did not draw).
 expect() {
@@ -57,5 +54,4 @@ expect 2 "error: mybed.h5: output file exists (use --force to overwrite it)" -- 
 expect 0 "" -- "$SHAKER" run scenes/mybed.toml --quiet --force --output=other.h5
 [ -f other.h5 ] || { echo "FAIL: --output= not used"; fails=$((fails + 1)); }
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

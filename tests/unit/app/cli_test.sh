@@ -3,21 +3,7 @@
 # files, refusal to overwrite, and interrupted-then-resumed runs equal to uninterrupted ones.
 set -u
 : "${SHAKER:?}" "${SRC:?}"
-PY=/usr/bin/python3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fails=0; passes=0
-ok() { passes=$((passes + 1)); }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
-expect_status() {  # expect_status CODE DESCRIPTION -- command...
-  local want=$1 what=$2; shift 3
-  "$@" >out.txt 2>err.txt; local got=$?
-  if [ "$got" -eq "$want" ]; then ok; else bad "$what: exit $got, wanted $want"; sed 's/^/    /' err.txt | head -5; fi
-}
-expect_err() {  # expect_err PATTERN DESCRIPTION
-  if grep -qE -- "$1" err.txt; then ok; else bad "$2: stderr lacks /$1/"; sed 's/^/    /' err.txt | head -5; fi
-}
+. "$SRC/tests/unit/app/testlib.sh"
 
 expect_status 0 "help" -- "$SHAKER" --help
 grep -q "shaker run SCENE.toml" out.txt && ok || bad "help text"
@@ -205,5 +191,4 @@ expect_err '^error: bad_dsmc.toml: dsmc.weight: not available in this version \(
 expect_status 2 "resume of a non-checkpoint" -- "$SHAKER" resume tiny.h5
 expect_status 2 "resume of a missing file" -- "$SHAKER" resume nothere.h5
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

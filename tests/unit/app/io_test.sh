@@ -6,30 +6,16 @@
 # not performance assertions.
 set -u
 : "${SHAKER:?}" "${SRC:?}"
-PY=/usr/bin/python3
 SAME="$SRC/tests/unit/app/same_output.py"
 R="$SRC/tests/regression"
-work=$(mktemp -d)
 pids=()
-cleanup() {
+io_cleanup() {  # background runs killed, the full-disk mount undone, read-only folders made removable
   for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done
   mountpoint -q "$work/full" 2>/dev/null && umount "$work/full"
   chmod -R u+w "$work" 2>/dev/null
-  rm -rf "$work"
 }
-trap cleanup EXIT
-cd "$work"
-fails=0; passes=0
-ok() { passes=$((passes + 1)); }
-bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
-expect_status() {  # expect_status CODE DESCRIPTION -- command...
-  local want=$1 what=$2; shift 3
-  "$@" >out.txt 2>err.txt; local got=$?
-  if [ "$got" -eq "$want" ]; then ok; else bad "$what: exit $got, wanted $want"; sed 's/^/    /' err.txt | head -5; fi
-}
-expect_err() {  # expect_err PATTERN DESCRIPTION
-  if grep -qE -- "$1" err.txt; then ok; else bad "$2: stderr lacks /$1/"; sed 's/^/    /' err.txt | head -5; fi
-}
+CLEANUP=io_cleanup
+. "$SRC/tests/unit/app/testlib.sh"
 no_progress() {  # refused before the first event: no progress line at all
   if grep -q '^shaker:' err.txt; then bad "$1: a progress line was printed"; else ok; fi
 }
@@ -280,5 +266,4 @@ wait_exit "$bg" 10
 [ ! -e hy.h5 ] && ok || bad "hydro: no result after two SIGINTs"
 leftovers "hydro, two signals"
 
-echo "$passes passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish
