@@ -2,9 +2,17 @@
 #include "core/errors.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <numeric>
 
 namespace shaker {
+
+std::string format_number(double x, int precision) {
+  std::ostringstream o;
+  o.precision(precision);
+  o << x;
+  return o.str();
+}
 
 // The text with control characters shown as \n, \t, \xNN, for messages.
 std::string printable(const std::string& s) {

@@ -58,6 +58,9 @@ class InputError : public std::runtime_error {
 // The text with control characters shown as \n, \t, \xNN (messages stay one line each).
 std::string printable(const std::string& s);
 
+// A number as messages and reports print it: `precision` significant digits, as an ostream does.
+std::string format_number(double x, int precision = 6);
+
 // Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 // The candidate nearest to `word`, or "" when none is reasonably close.

@@ -15,12 +15,7 @@
 namespace shaker {
 
 namespace {
-std::string fmt(double x, int prec = 6) {
-  std::ostringstream o;
-  o.precision(prec);
-  o << x;
-  return o.str();
-}
+std::string fmt(double x, int prec = 6) { return format_number(x, prec); }
 // Reports a cross-key problem, naming where its values came from: the scene file, or --set when
 // one of them was given there. A check reading a key already refused (whose default now stands
 // in) stays silent: its complaint would be about a value nobody gave.

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/errors.hpp"
 #include "core/scene_check.hpp"
 #include "coupling/dsmc_setup.hpp"
 #include "coupling/hybrid_setup.hpp"
@@ -18,12 +19,7 @@ namespace shaker {
 
 namespace {
 
-std::string fmt(double x) {
-  std::ostringstream o;
-  o.precision(4);
-  o << x;
-  return o.str();
-}
+std::string fmt(double x) { return format_number(x, 4); }
 
 void check_lattice(const Scene& s, Diagnostics& d) {
   const BedLattice l = bed_lattice(s);

@@ -17,12 +17,7 @@ namespace shaker::hydro {
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
-}
+std::string num(double x) { return format_number(x); }
 
 ClosureParams closure_of(const HydroSection& h) {
   ClosureParams c;
