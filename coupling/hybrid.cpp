@@ -337,13 +337,7 @@ struct Simulation::Impl {
     const double z_cut = h * std::floor(z_min / h);
     std::vector<std::size_t> ext;
     std::vector<GrainState> near;
-    for (std::size_t e = 0; e < mdi.external_count(); ++e) {
-      if (!mdi.present(e) || mdi.resting_now(e)) continue;
-      const GrainState g = mdi.grain_now(e);
-      if (g.r.z() < z_cut) continue;
-      ext.push_back(e);
-      near.push_back(g);
-    }
+    mdi.free_grains_above(z_cut, ext, near);
     if (!ds.grains.empty() && !near.empty()) {
       const std::vector<GrainState> before = near;
       const std::uint64_t n0 = band.cross_collisions;

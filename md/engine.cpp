@@ -170,6 +170,16 @@ class EngineT final : public FullEngine {
   bool present(std::size_t ext) const override { return ext < int_of_.size() && int_of_[ext] >= 0; }
   GrainState grain_now(std::size_t ext) const override { return state_at(internal(ext), now_); }
   bool resting_now(std::size_t ext) const override { return (body_[internal(ext)].flags & kResting) != 0; }
+  void free_grains_above(double z, std::vector<std::size_t>& ext, std::vector<GrainState>& states) const override {
+    ext.clear();
+    states.clear();
+    for (std::size_t e = 0; e < int_of_.size(); ++e) {
+      const int i = int_of_[e];
+      if (i < 0 || (body_[i].flags & kResting) || kin_free(body_[i], now_).z < z) continue;
+      ext.push_back(e);
+      states.push_back(state_at(i, now_));
+    }
+  }
   bool clear_at(const Vec3& r) const override {
     const CellAxis &X = grid_.x(), &Y = grid_.y(), &Z = grid_.z();
     bool clear = true;

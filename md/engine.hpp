@@ -58,6 +58,9 @@ class IncrementalEngine {
   virtual bool present(std::size_t ext) const = 0;
   virtual GrainState grain_now(std::size_t ext) const = 0;  // at the clock; x, y in [0, width)
   virtual bool resting_now(std::size_t ext) const = 0;
+  // The free (not resting) grains whose centre is at height z or above at the clock: their
+  // external indices in increasing order and their states (one pass, no call per grain).
+  virtual void free_grains_above(double z, std::vector<std::size_t>& ext, std::vector<GrainState>& states) const = 0;
   // No grain's centre within one diameter of r at the clock (r inside the box).
   virtual bool clear_at(const Vec3& r) const = 0;
   virtual GrainState remove(std::size_t ext) = 0;  // a free grain; returns its state at the clock
