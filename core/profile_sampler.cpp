@@ -318,6 +318,7 @@ void ProfileSampler::add_snapshot(int phase, int block_label,
     add_sample(c.y, g.v.y(), c.n);
     add_sample(c.z, g.v.z(), c.n);
     c.n += 1.0;
+    if (!grid_.vdf) continue;
     const std::size_t hi = 2 * (row + k);
     hist_add(hists_[hi], g.v.x(), nfine);
     hist_add(hists_[hi + 1], g.v.y(), nfine);

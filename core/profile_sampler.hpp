@@ -91,6 +91,7 @@ struct ProfileGrid {
   int nc = 80;             // c_x histogram bins on [-c_max, c_max]
   double c_max = 5.0;
   int vdf_fine_bins = 1024;  // fine velocity bins per (phase, slab, component) behind the c_x VDF
+  bool vdf = true;           // false: moments only, no c_x histograms (vdf_counts stay zero)
 };
 
 // Fields of /profiles (docs/output.md), each [nphases][nz] flattened row-major (phase major).

@@ -68,7 +68,11 @@ class Run {
                                    scene_.sampling.lateral_bands, g.nphases);
       for (const char* k : kLateralSeries) record_.series[k].assign(lateral_.size(), 0.0);
     }
-    if constexpr (kHybrid) owner_samplers_.assign(2, ProfileSampler(profile_grid(scene_)));
+    if constexpr (kHybrid) {
+      ProfileGrid owners = profile_grid(scene_);
+      owners.vdf = false;  // the band's fields per solver are moments (/band/*): no VDF to pay for
+      owner_samplers_.assign(2, ProfileSampler(owners));
+    }
   }
 
   void start_fresh() {

@@ -22,12 +22,12 @@ new="$root/build/shaker"
 # The hybrid case runs the hand-placed band (35-45 sigma) that was the only one before
 # hybrid.band existed; a base that knows the key is given it too.
 manual='--set hybrid.band="manual"'
-base_manual=""
-"$base" check scenes/default.toml $manual > /dev/null 2>&1 && base_manual=$manual
+base_manual="" new_manual=$manual
+if "$base" check scenes/default.toml $manual > /dev/null 2>&1; then base_manual=$manual new_manual=""; fi
 # name|scene|options for both builds|options for the new build only
 cases=(
   "md|scenes/default.toml||"
-  "hybrid|scenes/default.toml|--set scene.mode=\"hybrid\" $base_manual|$([ -z "$base_manual" ] && echo "$manual")"
+  "hybrid|scenes/default.toml|--set scene.mode=\"hybrid\" $base_manual|$new_manual"
   "dsmc|tests/regression/tiny_dsmc.toml||"
   "cube|tests/regression/tiny_cube.toml||"
 )

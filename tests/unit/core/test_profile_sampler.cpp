@@ -495,6 +495,32 @@ bool bit_equal(const std::vector<double>& a, const std::vector<double>& b) {
          (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
+// A moments-only sampler (vdf = false, the hybrid's per-solver samplers) gives every field and
+// error bit for bit as the full one, and no VDF counts.
+TEST(ProfileSampler, MomentsOnlyEqualsFullButTheVdf) {
+  const auto snaps = mixed_snapshots(7);
+  ProfileGrid g = mixed_grid();
+  ProfileSampler full(g);
+  g.vdf = false;
+  ProfileSampler moments(g);
+  for (const Snapshot& sn : snaps) {
+    full.add_snapshot(sn.phase, sn.block, sn.grains);
+    moments.add_snapshot(sn.phase, sn.block, sn.grains);
+  }
+  Profiles pf = full.finish(), pm = moments.finish();
+  const auto ff = all_fields(pf), fm = all_fields(pm);
+  for (std::size_t f = 0; f < ff.size(); ++f) EXPECT_TRUE(bit_equal(*ff[f], *fm[f])) << f;
+  std::uint64_t full_total = 0, moments_total = 0;
+  for (auto n : pf.vdf_counts) full_total += n;
+  for (auto n : pm.vdf_counts) moments_total += n;
+  EXPECT_GT(full_total, 0u);
+  EXPECT_EQ(moments_total, 0u);
+  // Its raw state restores into a sampler of the same grid.
+  ProfileSampler again(g);
+  again.restore(moments.raw());
+  EXPECT_TRUE(bit_equal(again.raw(), moments.raw()));
+}
+
 TEST(ProfileSampler, RawRestoreRoundTrip) {
   const auto snaps = mixed_snapshots(11);
   const ProfileGrid g = mixed_grid();
