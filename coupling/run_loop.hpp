@@ -1,5 +1,5 @@
 // The run loop: a solver advanced from stop to stop of the schedule, measurements at each stop,
-// checkpoints at cycle boundaries and on SIGINT/SIGTERM, and the result written at the end.
+// checkpoints at cycle boundaries, on SIGINT/SIGTERM and on a stall, and the result written at the end.
 #pragma once
 #include <algorithm>
 #include <chrono>
@@ -20,6 +20,7 @@
 #include "core/profile_sampler.hpp"
 #include "core/progress.hpp"
 #include "core/scene.hpp"
+#include "core/stall.hpp"
 #include "coupling/checkpoint.hpp"
 #include "coupling/checkpoint_rules.hpp"
 #include "coupling/driver.hpp"
@@ -137,6 +138,17 @@ class Run {
                      "shaker resume %s\n",
                      cp_path.c_str(), cp_path.c_str());
         return 1;
+      } catch (const Stalled& e) {
+        // As for an interrupt, the last stop is checkpointed: the state before the stall, kept for
+        // inspection (a resume continues the same scene, so it would meet the same stall).
+        record_.ncoll_counts = ncoll_at_stop_;
+        record_.wall_seconds = wall();
+        checkpoint(cp_path, stop_state());
+        std::fprintf(stderr,
+                     "\nerror: %s\nthe run cannot progress: the state of the last stop (t = %.17g) is written to %s "
+                     "(a resume of it meets the same stall; a run with changed settings starts afresh)\n",
+                     e.what(), stop_state_time(), cp_path.c_str());
+        return 1;
       }
       measure(st);
       record_.next_stop = i + 1;
@@ -205,6 +217,10 @@ class Run {
   State stop_state() const {
     if constexpr (kKeepsStopState) return sim_->export_state();
     else return *stop_state_;
+  }
+  double stop_state_time() const {
+    const auto i = record_.next_stop;
+    return i > 0 ? schedule_[static_cast<std::size_t>(i - 1)].time : 0.0;
   }
   static std::size_t grain_count(const State& s) {
     if constexpr (kHybrid) return s.md.grains.size() + s.dsmc.grains.size();

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -15,6 +16,7 @@
 #include "core/collision.hpp"
 #include "core/interrupt.hpp"
 #include "core/plate.hpp"
+#include "core/stall.hpp"
 #include "md/cell_grid.hpp"
 #include "md/event_calendar.hpp"
 #include "md/free_flight.hpp"
@@ -30,7 +32,17 @@ constexpr double kRestHorizon = 1.0;      // free-resting pair searches look thi
 constexpr double kStackReach = 1e-7;      // resting grains this close above a woken one wake too
 constexpr std::uint16_t kResting = 1;
 constexpr std::uint16_t kGone = 2;  // removed by remove(); unlinked and unscheduled until compaction
-constexpr std::uint64_t kStallLimit = 50'000'000;  // events at one instant before giving up
+// The stall bound (docs/physics.md §5): the loop makes no progress when more than kStallFloor +
+// kStallPerGrain × N events pass while the clock moves by less than kStallWindow of itself (of 1
+// near t = 0). An honest grain takes part in few events in so short a time (at one instant: at
+// most 12 touching neighbours, 3 face crossings, plate, lid, detach, rest crossing, a recheck,
+// each perhaps twice through stale predictions), far below 100; a Zeno sequence repeats the same
+// few pairs without end, at one instant or creeping by ulps, and reaches the bound after a fixed
+// count of events, not after minutes.
+constexpr std::uint64_t kStallPerGrain = 100;
+constexpr std::uint64_t kStallFloor = 10'000;
+constexpr double kStallWindow = 1e-9;
+constexpr std::size_t kStallSample = 1'000;  // events past the bound recorded for the message
 
 enum EventType : std::uint8_t {
   kNone,
@@ -138,17 +150,23 @@ class EngineT final : public FullEngine {
     if (!(t >= now_))
       throw std::invalid_argument("MD advance_to: time " + std::to_string(t) +
                                   " is before the current time " + std::to_string(now_));
-    // An interrupt inside the advance leaves state() at this stop: grains, resting flags and
-    // time change only in sync_all; the live tallies are put back here.
+    // An interrupt or a stall inside the advance leaves state() at this stop: grains, resting
+    // flags and time change only in sync_all; the live tallies are put back here.
     const EnergyBudget budget = state_.budget;
     const Counters counters = state_.counters;
     last_collision_at_stop_ = state_.last_collision;
-    try {
-      run_until(t);
-    } catch (const Interrupted&) {
+    auto roll_back = [&] {
       state_.budget = budget;
       state_.counters = counters;
       state_.last_collision.swap(last_collision_at_stop_);
+    };
+    try {
+      run_until(t);
+    } catch (const Interrupted&) {
+      roll_back();
+      throw;
+    } catch (const Stalled&) {
+      roll_back();
       throw;
     }
     now_ = t;
@@ -256,7 +274,7 @@ class EngineT final : public FullEngine {
     const double t = queue_.top_time();
     const int i = queue_.top();
     queue_.pop();
-    advance_clock(t);
+    advance_clock(t, i);
     execute(i);
     return true;
   }
@@ -709,18 +727,75 @@ class EngineT final : public FullEngine {
   }
 
   // ---------------------------------------------------------------- execution
-  void advance_clock(double t) {
-    if (t == now_) {
-      if (++same_time_events_ > kStallLimit + 10 * body_.size()) {
-        std::ostringstream m;
-        m << "MD: event loop stalled at t = " << t << " (" << same_time_events_
-          << " events at one instant)";
-        throw std::runtime_error(m.str());
-      }
+  void advance_clock(double t, int i) {
+    if (t - stall_from_ <= stall_width_) {
+      if (++same_time_events_ > kStallFloor + kStallPerGrain * body_.size()) note_stall(i);
     } else {
-      same_time_events_ = 0;
+      restart_stall_window(t);
     }
     now_ = t;
+  }
+  void restart_stall_window(double t) {
+    same_time_events_ = 0;
+    stall_from_ = t;
+    stall_width_ = kStallWindow * std::max(1.0, std::fabs(t));
+    stall_sample_.clear();
+  }
+
+  // Past the bound: records which grains the instant's events name, then throws Stalled with
+  // the time, the grains most often named, their events and the models in force.
+  void note_stall(int i) {
+    stall_sample_.push_back({i, slot_[i].type});
+    if (stall_sample_.size() < kStallSample) return;
+    throw Stalled(stall_message());
+  }
+
+  std::string stall_message() const {
+    struct Tally {
+      int i;
+      int events;
+      std::uint32_t types;  // bit per EventType
+    };
+    std::vector<Tally> tally;
+    for (const auto& [i, type] : stall_sample_) {
+      auto it = std::find_if(tally.begin(), tally.end(), [&](const Tally& x) { return x.i == i; });
+      if (it == tally.end()) it = tally.insert(tally.end(), {i, 0, 0u});
+      ++it->events;
+      it->types |= 1u << type;
+    }
+    std::sort(tally.begin(), tally.end(), [](const Tally& a, const Tally& b) {
+      return a.events != b.events ? a.events > b.events : a.i < b.i;
+    });
+    static constexpr const char* kNames[] = {"none", "collision", "cell crossing", "lid", "plate",
+                                             "detach", "rest crossing", "recheck"};
+    std::ostringstream m;
+    m.precision(17);
+    m << "MD: no progress at t = " << now_ << ": " << same_time_events_ << " events since t = " << stall_from_
+      << " (the bound is " << kStallFloor << " + " << kStallPerGrain << " per grain while the clock moves by less than "
+      << std::setprecision(3) << kStallWindow << " of itself, docs/physics.md §5); of the last "
+      << stall_sample_.size() << ", " << tally.size() << " grain(s) take part:";
+    m.precision(6);
+    for (std::size_t k = 0; k < tally.size() && k < 6; ++k) {
+      const Tally& x = tally[k];
+      const Kin q = kin(x.i, now_);
+      m << "\n  grain " << ext_[x.i] << " (x, y, z = " << q.x << ", " << q.y << ", " << q.z
+        << "; v_z = " << q.vz << (body_[x.i].flags & kResting ? "; resting" : "") << "): " << x.events << " events (";
+      const char* sep = "";
+      for (int ty = 0; ty < 8; ++ty)
+        if (x.types & (1u << ty)) {
+          m << sep << kNames[ty];
+          sep = ", ";
+        }
+      m << ")";
+    }
+    int resting = 0;
+    for (const Body& b : body_) resting += (b.flags & kResting) ? 1 : 0;
+    m << "\n  models: restitution " << (p_.collision.law == RestitutionLaw::walton ? "walton" : "constant")
+      << " e0 = " << p_.collision.e0 << ", mu = " << p_.collision.mu << "; TC model t_c = " << p_.tc
+      << " (md.collapse_time); resting on the plate below " << p_.rest_speed << " (md.rest_speed), "
+      << resting << " of " << body_.size() << " grains resting; plate "
+      << (moving_plate_ ? "moving" : "still");
+    return m.str();
   }
 
   void run_until(double t_end) {
@@ -740,7 +815,7 @@ class EngineT final : public FullEngine {
         __builtin_prefetch(&body_[n1]);
         __builtin_prefetch(&slot_[n1]);
       }
-      advance_clock(t);
+      advance_clock(t, i);
       execute(i);
     }
   }
@@ -1138,7 +1213,7 @@ class EngineT final : public FullEngine {
   void rebuild() {
     const int n = static_cast<int>(state_.grains.size());
     now_ = state_.time;
-    same_time_events_ = 0;
+    restart_stall_window(now_);
     order_by_cell();
     body_.assign(n, Body{});
     if constexpr (kRough) spin_.assign(n, Spin{});
@@ -1225,7 +1300,9 @@ class EngineT final : public FullEngine {
   CollisionParams elastic_;
   double now_ = 0.0;
   bool bulk_ = false;  // predict_all: predictions store their times, the calendar is built after
-  std::uint64_t same_time_events_ = 0;
+  std::uint64_t same_time_events_ = 0;  // since the stall window began at stall_from_
+  double stall_from_ = 0.0, stall_width_ = 0.0;
+  std::vector<std::pair<int, std::uint8_t>> stall_sample_;  // past the stall bound: (grain, event type)
 
   std::vector<double> last_collision_at_stop_;  // state_.last_collision when advance_to began
   std::vector<int> ext_;  // internal index -> index in state_ (grains sorted by cell)

@@ -44,3 +44,9 @@ add_test(NAME cli_input
   COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_input_test.sh)
 set_tests_properties(cli_input PROPERTIES LABELS unit TIMEOUT 300)
+
+# A run that cannot progress: exit 1, the reason, the last stop's checkpoint (stall_test.sh).
+add_test(NAME stall_end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env SHAKER=$<TARGET_FILE:shaker> SRC=${PROJECT_SOURCE_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/stall_test.sh)
+set_tests_properties(stall_end_to_end PROPERTIES LABELS unit TIMEOUT 120)

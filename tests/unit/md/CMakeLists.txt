@@ -8,4 +8,5 @@ shaker_unit_test(test_md SOURCES
   test_md_resume.cpp
   test_md_stability.cpp
   test_md_incremental.cpp
+  test_md_stall.cpp
   LIBS shaker::md GSL::gsl)
