@@ -35,3 +35,6 @@ set_tests_properties(input_fuzz_long PROPERTIES LABELS validation TIMEOUT 1800)
 
 # End-to-end refusals of bad input (cli_input_test.sh).
 shaker_script_test(cli_input cli_input_test.sh 300)
+
+# A run that cannot progress: exit 1, the reason, the last stop's checkpoint (stall_test.sh).
+shaker_script_test(stall_end_to_end stall_test.sh 120)
