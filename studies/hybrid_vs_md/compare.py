@@ -1,12 +1,10 @@
 """Hybrid against pure MD on one scene, for several band positions and the speed-for-accuracy knobs.
 
-Runs the scene in mode "md" and in mode "hybrid" per configuration, seeds 1..S, two runs at a time;
-writes OUT/hybrid_vs_md.png (profiles and relative deviations, bands shaded) and OUT/hybrid_vs_md.md
+Reads the runs of the scene in mode "md" and in mode "hybrid" per configuration, seeds 1..S, from
+OUT (the workflow's hybrid_map target runs them: studies/Snakefile, configs()); writes OUT/hybrid_vs_md.png (profiles and relative deviations, bands shaded) and OUT/hybrid_vs_md.md
 (deviation tables by region, Welch's t, wall times and the band's handover counts)."""
 import argparse
-import concurrent.futures as cf
 import os
-import subprocess
 import sys
 
 import matplotlib
@@ -15,33 +13,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # studies/: shaker_output
-import shaker_output  # noqa: E402
+from shaker_io import load_result, shaker_output  # noqa: E402
+from shaker_io.stats import ensemble, time_avg, welch  # noqa: E402,F401
 
-BANDS = [(25.0, 35.0), (35.0, 45.0), (50.0, 60.0)]
-# Speed-for-accuracy knobs, each at the default band (35-45 sigma): label, --set values.
-KNOBS = [("exchange_interval 0.05", ["hybrid.exchange_interval=0.05"]),
-         ("exchange_interval 0.25", ["hybrid.exchange_interval=0.25"]),
-         ("exchange_interval 0.5", ["hybrid.exchange_interval=0.5"]),
-         ("dsmc.time_step 0.1", ["dsmc.time_step=0.1"])]
-DEFAULT_BAND = (35.0, 45.0)
-Z_MAX = 100.0
-
-
-def run(shaker, scene, out, sets):
-    cmd = [shaker, "run", scene, "-o", out, "--force", "--quiet"] + sum((["--set", s] for s in sets), [])
-    subprocess.run(cmd, check=True)
-    return out
+from shaker_io.catalog import BANDS, DEFAULT_BAND, KNOBS, Z_MAX  # noqa: E402
 
 
 def profiles(path):
     """nu(z), T(z), T_x, T_z and T_z/T_x averaged over the sampled phases, with errors; /run attributes."""
-    f = shaker_output.load(path)
-    z = f["/profiles/z"]
-    p = {}
-    for q in ("nu", "T", "Tx", "Tz"):
-        v, e = f["/profiles/" + q], f["/profiles/" + q + "_err"]
-        p[q] = (np.nanmean(v, axis=0), np.sqrt(np.nansum(e**2, axis=0)) / v.shape[0])
+    f = load_result(path)
+    d = f.group("/profiles")
+    z = d["z"]
+    p = {q: time_avg(d, q, phases=range(len(d["phase"]))) for q in ("nu", "T", "Tx", "Tz")}
     tx, ex = p["Tx"]
     tz, ez = p["Tz"]
     p["anis"] = (tz / tx, tz / tx * np.sqrt((ez / tz) ** 2 + (ex / tx) ** 2))
@@ -63,45 +46,23 @@ def region_stats(z, ref, hyb, lo, hi):
     return rel.mean(), chi, int(ok.sum())
 
 
-def welch(x, y):
-    """Welch's comparison of samples x and y (one row per run, one column per quantity): the
-    difference of the means (y - x), its standard error sqrt(s_x^2/n_x + s_y^2/n_y) and t."""
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    diff = y.mean(axis=0) - x.mean(axis=0)
-    se = np.sqrt(x.var(axis=0, ddof=1) / len(x) + y.var(axis=0, ddof=1) / len(y))
-    return diff, se, diff / se
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("out")
-    ap.add_argument("--shaker", required=True)
-    ap.add_argument("--scene", required=True)
-    ap.add_argument("--sample-cycles", type=int, default=40)
+    ap.add_argument("--scene", default="default.toml", help="the scene's name, for the captions")
+    ap.add_argument("--sample-cycles", type=int, default=40, help="for the captions")
     ap.add_argument("--seeds", type=int, default=4, help="seeds 1..S for every configuration")
     ap.add_argument("--update-docs", action="store_true", help="copy the figure and table into docs/")
-    ap.add_argument("--reuse", action="store_true", help="analyse the runs already in OUT instead of running them")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                    help="scene override for every run (e.g. run.transient_cycles=2 for a smoke test)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     seeds = list(range(1, a.seeds + 1))
     jobs = {}
     for seed in seeds:
-        common = [f"run.sample_cycles={a.sample_cycles}", f"scene.seed={seed}"] + a.set
-        jobs[("md", seed)] = (os.path.join(a.out, f"md_s{seed}.h5"), common + ['scene.mode="md"'])
+        jobs[("md", seed)] = (os.path.join(a.out, f"md_s{seed}.h5"),)
         for lo, hi in BANDS:
-            jobs[((lo, hi), seed)] = (os.path.join(a.out, f"hybrid_{lo:g}_{hi:g}_s{seed}.h5"),
-                                      common + ['scene.mode="hybrid"', 'hybrid.band="manual"', f"hybrid.band_bottom={lo}",
-                                                f"hybrid.band_top={hi}"])
-        for label, sets in KNOBS:
-            jobs[(label, seed)] = (os.path.join(a.out, f"hybrid_{label.replace(' ', '_')}_s{seed}.h5"),
-                                   common + ['scene.mode="hybrid"'] + sets)
-    if not a.reuse:
-        with cf.ThreadPoolExecutor(max_workers=2) as ex:
-            futs = [ex.submit(run, a.shaker, a.scene, path, sets) for path, sets in jobs.values()]
-            for f in futs:
-                f.result()
+            jobs[((lo, hi), seed)] = (os.path.join(a.out, f"hybrid_{lo:g}_{hi:g}_s{seed}.h5"),)
+        for label, _ in KNOBS:
+            jobs[(label, seed)] = (os.path.join(a.out, f"hybrid_{label.replace(' ', '_')}_s{seed}.h5"),)
 
     # Per configuration the mean over the seeds, with the seed-to-seed standard error as the error
     # bar. The runs' own error bars are not used: in the dense layer they fall short of the
@@ -112,8 +73,7 @@ def main():
         z = runs[0][0]
         out = {}
         for q in ("nu", "T", "anis"):
-            v = np.array([r[1][q][0] for r in runs])
-            out[q] = (v.mean(axis=0), v.std(axis=0, ddof=1) / np.sqrt(len(seeds)))
+            out[q] = ensemble([r[1][q][0] for r in runs])
         attrs = {k: np.mean([r[2][k] for r in runs]) for k in runs[0][2] if np.isscalar(runs[0][2][k])
                  and not isinstance(runs[0][2][k], (bytes, str))}
         return z, out, attrs
@@ -214,7 +174,7 @@ def main():
     for lo_, hi_ in BANDS:
         ratio, share = [], []
         for seed in seeds:
-            f = shaker_output.load(jobs[((lo_, hi_), seed)][0])
+            f = load_result(jobs[((lo_, hi_), seed)][0])
             zz = f["/profiles/z"]
             m = (zz >= lo_) & (zz < hi_)
             t = {o: f[f"/band/T_{o}"][:, m] for o in ("md", "dsmc")}

@@ -17,8 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # studies/: shaker_output
-import shaker_output  # noqa: E402
+from shaker_io import shaker_output  # noqa: E402
 
 CLOSURES = ("garzo_dufty", "jenkins_richman")
 LABEL = {"garzo_dufty": "Garzó–Dufty (Enskog, μ_D)", "jenkins_richman": "Jenkins–Richman / Lun"}

@@ -6,7 +6,7 @@ Usage: plot_CPP.py [OUTDIR [FIGDIR]]"""
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 import numpy as np  # noqa: E402
 
 

@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 
 # The density drawn is nu(z, v) = counts (pi/6) / (area h n_cycles), the volume fraction that the
 # grains of one velocity bin contribute to the slab, with bins of 2 phase_space_vmax /

@@ -7,7 +7,7 @@ Usage: plot_M4.py [OUTDIR [FIGDIR]] -> FIGDIR/M4.png"""
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 import numpy as np  # noqa: E402
 
 HEIGHTS = [20, 40, 60, 80]

@@ -6,7 +6,7 @@ does not say which phases it used). Error bars: Poisson. Usage: plot_VDF_e.py [O
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 import numpy as np  # noqa: E402
 
 WINDOWS = [(30, 45), (40, 55), (45, 60)]

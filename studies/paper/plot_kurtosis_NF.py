@@ -5,7 +5,7 @@ Usage: plot_kurtosis_NF.py [OUTDIR [FIGDIR]]"""
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 
 if __name__ == "__main__":
     sys.exit(C.plot_kurtosis(sys.argv, C.NF_SWEEP, "kurtosis_NF", "γ$_4$ of frictionless spheres for three e"))

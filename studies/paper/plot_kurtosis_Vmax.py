@@ -7,7 +7,7 @@ error (common.window_mean: the jackknife of the window average, slabs and phases
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 import numpy as np  # noqa: E402
 
 

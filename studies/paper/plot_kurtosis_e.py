@@ -4,7 +4,7 @@ V_max = 0.40, 0.55, 0.66 m/s. Error bars: one standard error. Usage: plot_kurtos
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 
 if __name__ == "__main__":
     sys.exit(C.plot_kurtosis(sys.argv, C.E_SWEEP, "kurtosis_e", "γ$_4$ for three e (μ = 0.5)"))

@@ -5,7 +5,7 @@ Error bars: one standard error. Usage: plot_kurtosis_mu.py [OUTDIR [FIGDIR]]"""
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 
 if __name__ == "__main__":
     sys.exit(C.plot_kurtosis(sys.argv, C.MU_SWEEP, "kurtosis_mu", "γ$_4$ for three μ (e = 0.9, V$_{max}$ = 0.55 m/s)"))

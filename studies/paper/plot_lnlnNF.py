@@ -6,7 +6,7 @@ c; tails 1.65, 1.85, 1.9. Error bars: Poisson, propagated. Usage: plot_lnlnNF.py
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 
 if __name__ == "__main__":
     sys.exit(C.plot_lnln(sys.argv, C.NF_SWEEP, [None, None, None], "lnlnNF", "stretched exponentials, frictionless e sweep",

@@ -7,7 +7,7 @@ Usage: plot_lnlnYF.py [OUTDIR [FIGDIR]]"""
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 
 WINDOWS = [(30, 45), (40, 55), (45, 60)]
 

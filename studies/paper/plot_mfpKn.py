@@ -8,7 +8,7 @@ sqrt(chi^2/dof) when that exceeds 1). Usage: plot_mfpKn.py [OUTDIR [FIGDIR]]"""
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 import numpy as np  # noqa: E402
 
 Z0, Z1, PIECE = 40.0, 100.0, 10.0

@@ -10,7 +10,7 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
 import numpy as np  # noqa: E402
 
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 from table import steady_gamma4  # noqa: E402
 
 

@@ -10,7 +10,7 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
 import numpy as np  # noqa: E402
 
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 
 FIELDS = [("nu", "ν"), ("T", "T"), ("Tx", "T_x"), ("Tz", "T_z"), ("gamma4", "γ4")]
 

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """The paper's numbers (docs/physics.md §9) beside ours, computed from a results folder of
-studies/paper/run.sh, as a markdown table for docs/validation.md; every row is computed from the
+the workflow's paper runs (studies/Snakefile), as a markdown table for docs/validation.md; every row is computed from the
 HDF5 outputs, with our definitions where the paper gives none (in the comments).
-Usage: table.py [OUTDIR ...] [> table.md]   (default OUTDIR: studies/paper/out); one column of
+Usage: table.py [--origin mean|lowest] [OUTDIR ...] [> table.md]   (default OUTDIR: studies/paper/out); one column of
 ours per OUTDIR (e.g. out_w200 out: the paper's width beside the reduced one)"""
 import os
 import sys
@@ -10,7 +10,7 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
 import numpy as np  # noqa: E402
 
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 from plot_mfpKn import piece_fit  # noqa: E402
 
 YF_WINDOWS = [(30, 45), (40, 55), (45, 60)]   # as plot_lnlnYF.py
@@ -119,17 +119,25 @@ def rows_for(out):
             slopes.append((p[0], np.sqrt(cov[0, 0])))
         else:
             slopes.append((np.nan, np.nan))
-    vs = [(v, *steady_gamma4(C.load(out, c))) for c, v in C.V_SWEEP]
-    g055 = [g for v, g, _ in vs if v == 0.55][0]
-    dev = max(abs(g / g055 - 1) for _, g, _ in vs)
-    yf = alphas(out, C.E_SWEEP, YF_WINDOWS)
-    nf = alphas(out, C.NF_SWEEP, NF_WINDOWS)
-    dnf = C.load(out, "e0.90_mu0_V0.55")
-    zs_nf, _ = C.steady_height(dnf)
-    g_e07 = steady_gamma4(C.load(out, "e0.70_mu0_V0.55"))
-    g_e09 = steady_gamma4(C.load(out, "e0.90_mu0.5_V0.55"))
+    # A folder with only some cases (the caption-drive variant: ref and the e sweep) gets
+    # "not run" in the rows of the others.
+    def has(*cases):
+        return all(os.path.exists(os.path.join(out, c + ".h5")) for c in cases)
+
+    if has(*(c for c, _ in C.V_SWEEP)):
+        vs = [(v, *steady_gamma4(C.load(out, c))) for c, v in C.V_SWEEP]
+        g055 = [g for v, g, _ in vs if v == 0.55][0]
+        dev = max(abs(g / g055 - 1) for _, g, _ in vs)
+    yf = alphas(out, C.E_SWEEP, YF_WINDOWS) if has(*(c for c, _ in C.E_SWEEP)) else None
+    nf = alphas(out, C.NF_SWEEP, NF_WINDOWS) if has(*(c for c, _ in C.NF_SWEEP)) else None
+    if has("e0.90_mu0_V0.55"):
+        zs_nf, _ = C.steady_height(C.load(out, "e0.90_mu0_V0.55"))
+    if has("e0.70_mu0_V0.55", "e0.90_mu0.5_V0.55"):
+        g_e07 = steady_gamma4(C.load(out, "e0.70_mu0_V0.55"))
+        g_e09 = steady_gamma4(C.load(out, "e0.90_mu0.5_V0.55"))
     rot = energy_ratio(out, "ref")
-    rot_nf = energy_ratio(out, "e0.90_mu0.1_V0.55")
+    rot_nf = energy_ratio(out, "e0.90_mu0.1_V0.55") if has("e0.90_mu0.1_V0.55") else None
+    nr = "not run"
 
     rows = [
         ("fields time-invariant above z ≈ 35σ", f"z_s = {zs:.0f}σ"),
@@ -146,23 +154,33 @@ def rows_for(out):
         ("T_x levels off above 120σ", "slabs with T_x known to 10%: dT_x/dz = " + pm(*slopes[0], "{:.3f}") + " over 60–100σ, "
          + pm(*slopes[1], "{:.3f}") + " over 120–160σ"),
         ("γ4 (steady region) within 10% over 0.35 < V_max < 0.75 m/s",
-         ", ".join(f"{pm(g, e)} at {v}" for v, g, e in vs) + f" (largest deviation from 0.55: {100 * dev:.0f}%)"),
-        ("α ≈ 1.9 at small c (e sweep)", ", ".join(pm(*a[0]) for a in yf)),
-        ("tails α = 1.2, 1.4, 1.6 for e = 0.95, 0.9, 0.85", ", ".join(pm(*a[1]) for a in yf)),
-        ("frictionless: α = 2.0 at small c", ", ".join(pm(*a[0]) for a in nf)),
-        ("frictionless tails α = 1.65, 1.85, 1.9", ", ".join(pm(*a[1]) for a in nf)),
-        ("frictionless: steady region above 100σ", f"z_s = {zs_nf:.0f}σ (e = 0.9, V_max = 0.55)"),
+         ", ".join(f"{pm(g, e)} at {v}" for v, g, e in vs) + f" (largest deviation from 0.55: {100 * dev:.0f}%)"
+         if has(*(c for c, _ in C.V_SWEEP)) else nr),
+        ("α ≈ 1.9 at small c (e sweep)", ", ".join(pm(*a[0]) for a in yf) if yf else nr),
+        ("tails α = 1.2, 1.4, 1.6 for e = 0.95, 0.9, 0.85", ", ".join(pm(*a[1]) for a in yf) if yf else nr),
+        ("frictionless: α = 2.0 at small c", ", ".join(pm(*a[0]) for a in nf) if nf else nr),
+        ("frictionless tails α = 1.65, 1.85, 1.9", ", ".join(pm(*a[1]) for a in nf) if nf else nr),
+        ("frictionless: steady region above 100σ",
+         f"z_s = {zs_nf:.0f}σ (e = 0.9, V_max = 0.55)" if has("e0.90_mu0_V0.55") else nr),
         ("frictionless e = 0.7: γ4 ≈ 0.5 in the steady region, like frictional e = 0.9",
-         f"{pm(*g_e07)} against {pm(*g_e09)} (z_s to z_s + 20σ)"),
+         f"{pm(*g_e07)} against {pm(*g_e09)} (z_s to z_s + 20σ)" if has("e0.70_mu0_V0.55", "e0.90_mu0.5_V0.55") else nr),
         ("rotational kinetic energy two orders of magnitude below the translational",
-         f"E_rot/E_tr = {pm(*rot, '{:.3f}')} (μ = 0.5); {pm(*rot_nf, '{:.3f}')} at μ = 0.1"),
+         f"E_rot/E_tr = {pm(*rot, '{:.3f}')} (μ = 0.5)"
+         + (f"; {pm(*rot_nf, '{:.3f}')} at μ = 0.1" if rot_nf else "")),
     ]
     s = d["scene"]
     title = f"shaker, width {s['box']['width']:g}σ (N = {s['grains']['count']})"
+    if C.ORIGIN == "lowest":
+        title += f", heights from the plate's lowest point (z + {s['plate']['amplitude']:g}σ)"
     return rows, title
 
 
 def main(argv):
+    argv = list(argv)
+    if "--origin" in argv:   # heights from the plate's mean (default) or its lowest point, z + A
+        i = argv.index("--origin")
+        C.set_origin(argv[i + 1])
+        del argv[i:i + 2]
     outs = argv[1:] or [os.path.join(C.HERE, "out")]
     cols = [rows_for(o) for o in outs]
     print("| the paper says | " + " | ".join(t for _, t in cols) + " |")
@@ -170,7 +188,8 @@ def main(argv):
     for k, (statement, _) in enumerate(cols[0][0]):
         print(f"| {statement} | " + " | ".join(c[0][k][1] for c in cols) + " |")
     print("\nResults: " + ", ".join(f"{o} ({t})" for o, (_, t) in zip(outs, cols)) + "; made by "
-          "studies/paper/run.sh (50 transient + 40 sampled cycles); computed by studies/paper/table.py.")
+          "the workflow (snakemake -s studies/Snakefile, 50 transient + 40 sampled cycles); computed by "
+          "studies/paper/table.py.")
     return 0
 
 

@@ -11,7 +11,7 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
 import numpy as np  # noqa: E402
 
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 
 # Window means average phases and slabs and take the jackknife of the average with its AR(1)
 # factor; each ratio has a relative error of about 1/sqrt(2 (n - 1)) for n seeds. The slabs' own

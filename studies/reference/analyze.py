@@ -12,54 +12,22 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-# The phases' comparison (deviation errors and the noise range) is the paper study's.
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "paper"))
 sys.dont_write_bytecode = True  # no __pycache__ in the study folders
-from common import noise_spread, phase_err, window_mean  # noqa: E402
-import shaker_output  # noqa: E402  (studies/, put on the path by common)
+from shaker_io import load_result  # noqa: E402
+from shaker_io.stats import steady_height_from_top as steady_height  # noqa: E402,F401
+from shaker_io.stats import window_mean  # noqa: E402
 
 
 def load(path):
-    f = shaker_output.load(path)
+    f = load_result(path)
     d = f.group("/profiles")
     d["run"] = dict(f.attrs["/run"])
     d["scene"] = f.attrs["/scene"]["toml"]
     return d
 
 
-# Steady region: the lowest height z_s above which, in every bin up to the top of the measured
-# range (the last bin above the density peak from which on T is measured to 25% at every phase),
-# the phase-to-phase spread (max - min over the sampled phases) of nu and of T is below 10% of its
-# phase mean, or below what noise gives in 999 bins of 1000 (noise_spread: from the errors of the
-# phases' deviations from their average, /profiles/*_dev_err).
-def steady_height(d, spread_limit=0.10):
-    z, nu, T = d["z"], d["nu"], d["T"]
-    # The top of the analysed range: the highest bin below which T is measured to 25% (one s.e.)
-    # at every phase; the sparse gas above carries too few samples to judge steadiness.
-    good = np.all(np.isfinite(d["T_err"]) & (d["T_err"] < 0.25 * np.abs(T)), axis=0)
-    peak = int(np.nanargmax(np.nanmean(nu, axis=0)))
-    bad_above = np.where(~good[peak:])[0]
-    top = peak + (bad_above[0] - 1 if len(bad_above) else len(good) - 1 - peak)
-    ok = np.zeros(len(z), bool)
-    for k in range(top + 1):
-        good = True
-        # Phases are compared with the errors of their deviations from the phase average (the
-        # layer's slow fluctuations move all phases alike and cancel there).
-        for f, fe in ((nu, phase_err(d, "nu")), (T, phase_err(d, "T"))):
-            col, err = f[:, k], fe[:, k]
-            if np.any(~np.isfinite(col)):
-                good = False
-                break
-            spread = col.max() - col.min()
-            mean = col.mean()
-            if not (spread < spread_limit * abs(mean) or spread < noise_spread(err)):
-                good = False
-        ok[k] = good
-    # lowest k such that all bins k..top are steady
-    ks = top
-    while ks > 0 and ok[ks - 1]:
-        ks -= 1
-    return ks, top
+# Steady region: shaker_io.stats.steady_height_from_top (every slab from z_s up to the top of the
+# measured range steady over the sampled phases).
 
 
 def main(argv):

@@ -10,7 +10,6 @@ import sys
 import numpy as np
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import lateral  # noqa: E402
 
 

@@ -1,5 +1,4 @@
-"""pytest: the studies' statistics (studies/paper/common.py, studies/reference/analyze.py,
-studies/hybrid_vs_md/compare.py) on synthetic data whose answers are known: window means and
+"""pytest: the studies' statistics (studies/shaker_io: stats, paper, ensemble) on synthetic data whose answers are known: window means and
 their jackknife, the noise range of a phase-to-phase spread, the steady height, Welch's t.
 Run by ctest (label unit) through tests/unit/studies/CMakeLists.txt."""
 import os
@@ -9,14 +8,10 @@ import numpy as np
 import pytest
 from scipy import stats
 
-STUDIES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "studies")
-sys.path.insert(0, os.path.join(STUDIES, "paper"))
-sys.path.insert(0, os.path.join(STUDIES, "reference"))
-sys.path.insert(0, os.path.join(STUDIES, "hybrid_vs_md"))
 sys.dont_write_bytecode = True
-import common as C  # noqa: E402
-import analyze  # noqa: E402
-import compare as hybrid_compare  # noqa: E402
+from shaker_io import paper as C  # noqa: E402  (studies/ on PYTHONPATH: tests/unit/studies/CMakeLists.txt)
+from shaker_io import ensemble as E  # noqa: E402
+from shaker_io import stats as S  # noqa: E402
 
 PHASES = np.round(np.arange(10) / 10, 1)
 
@@ -176,8 +171,8 @@ def test_steady_height_ignores_an_isolated_noisy_slab_high_up():
     d["T"][0, 50] = 2.0  # one slab well above the oscillation, beyond any noise
     zs, _ = C.steady_height(d)
     assert zs == 20.0
-    # analyze.py's rule (every slab up to the top steady) moves to just above it: slab 51
-    ks, top = analyze.steady_height(d)
+    # steady_height_from_top's rule (every slab up to the top steady) moves to just above it: slab 51
+    ks, top = S.steady_height_from_top(d)
     assert (ks, top) == (51, 60)
 
 
@@ -195,7 +190,7 @@ def test_steady_height_is_empty_when_nothing_is_steady():
 
 
 def test_analyze_steady_height_matches_on_a_clean_profile():
-    ks, top = analyze.steady_height(oscillating())
+    ks, top = S.steady_height_from_top(oscillating())
     assert (ks, top) == (20, 60)
 
 
@@ -205,7 +200,7 @@ def test_welch_matches_scipy():
     rng = np.random.default_rng(11)
     x = rng.normal(1.0, 0.1, size=(4, 3))
     y = rng.normal(1.1, 0.3, size=(6, 3))
-    diff, se, t = hybrid_compare.welch(x, y)
+    diff, se, t = S.welch(x, y)
     ref = stats.ttest_ind(y, x, equal_var=False, axis=0)
     assert np.allclose(t, ref.statistic, rtol=1e-12)
     assert np.allclose(diff, y.mean(axis=0) - x.mean(axis=0), rtol=1e-14)
@@ -216,7 +211,7 @@ def test_welch_t_is_student_under_the_null():
     # Welch dof for equal variances and sizes) in 5% of 4000 trials (binomial s.e. 0.0034; 4 s.e.).
     rng = np.random.default_rng(5)
     x, y = rng.normal(size=(4000, 8, 1)), rng.normal(size=(4000, 8, 1))
-    t = np.array([hybrid_compare.welch(a, b)[2][0] for a, b in zip(x, y)])
+    t = np.array([S.welch(a, b)[2][0] for a, b in zip(x, y)])
     rate = np.mean(np.abs(t) > stats.t.ppf(0.975, 14))
     assert abs(rate - 0.05) < 4 * np.sqrt(0.05 * 0.95 / 4000)
 
@@ -237,3 +232,42 @@ def test_steady_height_needs_a_whole_window_of_steady_slabs():
     d = oscillating()
     d["T"][0, 25] = 2.0
     assert C.steady_height(d)[0] == 26.0
+
+
+# ------------------------------------------------------------------------------ ensembles
+
+def test_ensemble_error_is_the_seed_to_seed_standard_error():
+    # 4000 ensembles of 8 seeds of unit-variance noise: the mean of the squared error estimate is
+    # the variance of the mean, 1/8, to within 4 standard errors of that mean estimate (the
+    # estimate s^2/8 has variance 2/(7*64) per ensemble).
+    rng = np.random.default_rng(3)
+    v = rng.normal(size=(8, 4000))
+    m, e = S.ensemble(v)
+    assert abs(np.mean(e ** 2) - 1 / 8) < 4 * np.sqrt(2 / (7 * 64) / 4000)
+    assert np.allclose(m, v.mean(axis=0))
+    # fewer than two finite seeds: no error
+    one = np.full((3, 2), np.nan)
+    one[0] = 1.0
+    assert np.all(np.isnan(S.ensemble(one)[1]))
+
+
+def test_ensemble_merge_writes_mean_and_seed_error(tmp_path):
+    import h5py
+    rng = np.random.default_rng(4)
+    paths = []
+    for seed in (1, 2, 3):
+        d = profiles(nz=6, seed=seed)
+        p = tmp_path / f"s{seed}.h5"
+        with h5py.File(p, "w") as f:
+            f["ensemble/z"], f["ensemble/phase"] = d["z"], d["phase"]
+            f["ensemble/nu"] = rng.normal(size=(10, 6))
+            f["ensemble/nu_seed_err"] = np.zeros((10, 6))
+            f["ensemble"].attrs["seeds"] = 1
+            f["ensemble"].attrs["scene"] = "[box]\nwidth = 5.0\n"
+        paths.append(p)
+    # a per-seed layout stands in for three one-seed ensembles: load() reads each back, and
+    # the merged statistics of their nu are ensemble()'s
+    ds = [E.load(str(p)) for p in paths]
+    m, e = S.ensemble([d["nu"] for d in ds])
+    assert m.shape == (10, 6) and np.all(e > 0)
+    assert ds[0]["width"] == 5.0 and ds[0]["seeds"] == 1
