@@ -56,7 +56,7 @@ def write(name, e, mu, af, purpose):
 #   V_max = 2 pi f A sigma = 2 pi x {f:.2f} Hz x {a:.4f} x 165e-6 m = {v:.4f} m/s
 #   a_max = V_max x 2 pi f = {amax * G:.1f} m/s^2 = {amax:.1f} g
 # 3.33 grains per sigma^2 (the paper's 133 328 on 200 x 200); here 50 x 50: N = 8333
-# (run.sh --full: --set box.width=200 --set grains.count=133328). 50 transient + 40 sampled cycles.
+# (the workflow's paper_full: --set box.width=200 --set grains.count=133328). 50 transient + 40 sampled cycles.
 # Phases: ft = 0, 0.1, ..., 0.9 (time averages) and 0.25 (EffectiveE); ft = -0.2 is 0.8.
 # Written by studies/paper/make_scenes.py.
 [scene]

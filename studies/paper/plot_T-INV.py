@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Fig. T-INV: nu and T of the reference case at the five phases of Fig. FF superposed, showing
-the time-independent (steady) region; our steady height z_s (common.steady_height) is marked.
+the time-independent (steady) region; our steady height z_s (shaker_io.stats.steady_height) is marked.
 Bands: one standard error. Usage: plot_T-INV.py [OUTDIR [FIGDIR]] -> FIGDIR/T-INV.png"""
 import sys
 

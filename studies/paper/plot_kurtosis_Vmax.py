@@ -3,7 +3,7 @@
 than 10% for 0.35 < V_max < 0.75 m/s (e = 0.9, mu = 0.5). Left: gamma4(z) at ft = -0.2 per V_max;
 right: gamma4 averaged over the uniform phases and over 20 sigma above each case's steady height
 z_s, against V_max, with a +-10% band around the V_max = 0.55 value. Error bars: one standard
-error (common.window_mean: the jackknife of the window average, slabs and phases correlated). Usage: plot_kurtosis_Vmax.py [OUTDIR [FIGDIR]]"""
+error (shaker_io.stats.window_mean: the jackknife of the window average, slabs and phases correlated). Usage: plot_kurtosis_Vmax.py [OUTDIR [FIGDIR]]"""
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder

@@ -2,8 +2,8 @@
 """Are the error bars right? Compares two replicas (different scene.seed) of the paper's cases,
 case by case: the steady-region gamma4 and the share of grains above 35 sigma; prints a markdown
 table and the rms of the differences in combined errors (1 if the error bars were complete).
-Usage: seed_check.py OUT_SEED1 OUT_SEED2   (e.g. the outputs of run.sh --full and of
-run.sh --full --out studies/paper/out_w200_seed2 --set scene.seed=2)"""
+Usage: seed_check.py OUT_SEED1 OUT_SEED2   (e.g. the workflow's studies/out/paper_w50 and
+studies/out/paper_seed2_w50: its seed_check rule)"""
 import os
 import sys
 
@@ -28,7 +28,7 @@ def main(argv):
     for c in cases:
         a, b = C.load(o1, c), C.load(o2, c)
         # Time average over z_s to z_s + 20 sigma, as table.py; its error is the jackknife of the
-        # window average (common.window_mean), which keeps the correlation between slabs.
+        # window average (shaker_io.stats.window_mean), which keeps the correlation between slabs.
         ga, gb = steady_gamma4(a), steady_gamma4(b)
         r = (gb[0] - ga[0]) / np.hypot(ga[1], gb[1])
         z.append(r)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""The horizontal size effect: every case at the reduced width (default run.sh, 50 sigma) against
-the paper's width (run.sh --full, 200 sigma), field by field. Prints two markdown tables (all slabs;
+"""The horizontal size effect: every case at the reduced width (the workflow's paper target, 50 sigma) against
+the paper's width (paper_full, 200 sigma), field by field. Prints two markdown tables (all slabs;
 the steady range only) and writes FIGDIR/size_effect.png (the reference case at both widths).
 Usage: size_effect.py [OUT_W50 [OUT_W200 [FIGDIR]]]
   defaults: studies/paper/out, studies/paper/out_w200, docs/figures/paper"""
@@ -15,9 +15,9 @@ from shaker_io import paper as C  # noqa: E402
 FIELDS = [("nu", "ν"), ("T", "T"), ("Tx", "T_x"), ("Tz", "T_z"), ("gamma4", "γ4")]
 
 
-# For a case and field (time averages over the uniform phases, common.time_avg), over the slabs
+# For a case and field (time averages over the uniform phases, shaker_io.stats.time_avg), over the slabs
 # 1 <= z/sigma < z_top (first table) or z_s <= z/sigma < z_top (second), z_s and z_top being the
-# wide run's steady range (common.steady_height), where both errors are finite: the mean relative
+# wide run's steady range (shaker_io.stats.steady_height), where both errors are finite: the mean relative
 # difference (w50 - w200)/w200 weighted by the slabs' inverse variances, chi^2/dof of
 # (w50 - w200)/sqrt(err50^2 + err200^2), and the largest |difference| in standard errors.
 # chi^2/dof near 1 means the two widths agree within their error bars; a larger value with a small
@@ -45,13 +45,13 @@ def compare(d50, d200, key, steady_only):
 
 
 def main(argv):
-    o50 = argv[1] if len(argv) > 1 else os.path.join(C.HERE, "out")
-    o200 = argv[2] if len(argv) > 2 else os.path.join(C.HERE, "out_w200")
+    o50 = argv[1] if len(argv) > 1 else C.DEFAULT_OUT
+    o200 = argv[2] if len(argv) > 2 else os.path.join(os.path.dirname(C.DEFAULT_OUT), "paper_w200")
     figdir = argv[3] if len(argv) > 3 else os.path.join(C.HERE, "..", "..", "docs", "figures", "paper")
     os.makedirs(figdir, exist_ok=True)
     cases = sorted(f[:-3] for f in os.listdir(o200) if f.endswith(".h5") and not f.endswith("checkpoint.h5"))
     if not cases:
-        C.fail(f"no results in {o200} (run studies/paper/run.sh --full)")
+        C.fail(f"no results in {o200} (snakemake -s studies/Snakefile -c2 paper_full)")
     for steady_only in (False, True):
         where = "the steady range z_s to top (of the wide run)" if steady_only else "all slabs from 1σ to the top of the wide run's steady range"
         print(f"\nOver {where}; per field: weighted mean difference (w50 - w200; relative, γ4 absolute), χ²/dof, largest |difference|/s.e.\n")

@@ -10,6 +10,7 @@ import sys
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
 import numpy as np  # noqa: E402
 
+from shaker_io import load_result  # noqa: E402
 from shaker_io import paper as C  # noqa: E402
 from plot_mfpKn import piece_fit  # noqa: E402
 
@@ -23,7 +24,7 @@ def pm(v, e, f="{:.2f}"):
 
 # E_rot/E_tr: mean of the /energy series over its second half (the sampled cycles).
 def energy_ratio(out, case):
-    f = C.shaker_output.load(os.path.join(out, case + ".h5"))
+    f = load_result(os.path.join(out, case + ".h5"))
     k, r = f["/energy/kinetic"], f["/energy/rotational"]
     h = len(k) // 2
     x = r[h:] / k[h:]
@@ -33,7 +34,7 @@ def energy_ratio(out, case):
 
 def gamma4_invariant_from(d, top, window=10):
     """Lowest height above the density peak from which `window` consecutive slabs have a
-    phase-to-phase spread of gamma4 below what noise gives (common.noise_spread, as
+    phase-to-phase spread of gamma4 below what noise gives (shaker_io.stats.noise_spread, as
     steady_height)."""
     idx = C.uniform_phases(d)
     g, ge, z = d["gamma4"][idx], C.phase_err(d, "gamma4")[idx], d["z"]
@@ -51,7 +52,7 @@ def gamma4_invariant_from(d, top, window=10):
 
 
 # Steady-region gamma4: time average over z_s to z_s + 20 sigma (plot_kurtosis_Vmax.py), with the
-# jackknife error of that mean (common.window_mean).
+# jackknife error of that mean (shaker_io.stats.window_mean).
 def steady_gamma4(d):
     zs, _ = C.steady_height(d)
     return C.window_mean(d, "gamma4", zs, zs + 20)
@@ -76,9 +77,9 @@ def rows_for(out):
     """(statement, our value) for every row, from the results in `out`, and a column title."""
     d = C.load(out, "ref")
     z, dz = d["z"], d["dz"]
-    # z_s: common.steady_height (phase-to-phase spread of nu and T below 10% or below what noise
+    # z_s: shaker_io.stats.steady_height (phase-to-phase spread of nu and T below 10% or below what noise
     # gives in 999 slabs of 1000, from the errors of the phases' deviations from their average,
-    # over the uniform phases; common.noise_spread).
+    # over the uniform phases; shaker_io.stats.noise_spread).
     zs, top = C.steady_height(d)
     nu, nue = C.time_avg(d, "nu")
     # Shares: sums of the time-averaged nu over slabs above a height / over all slabs.
@@ -96,7 +97,7 @@ def rows_for(out):
         k -= 1
     lowest_nc = z[k] - 0.5 * dz
     # gamma3: mean over the uniform phases and the slabs of the steady range, with the jackknife
-    # error of that mean (common.window_mean; gamma4 at a height likewise for its slab).
+    # error of that mean (shaker_io.stats.window_mean; gamma4 at a height likewise for its slab).
     g3m, g3s = C.window_mean(d, "gamma3", zs, top)
     # lambda = sqrt(pi)/(12 sqrt(2) nu_avg) (the paper's formula), l_nu from 10-sigma exponential
     # pieces (plot_mfpKn.py), Kn = lambda/l_nu.
@@ -181,7 +182,7 @@ def main(argv):
         i = argv.index("--origin")
         C.set_origin(argv[i + 1])
         del argv[i:i + 2]
-    outs = argv[1:] or [os.path.join(C.HERE, "out")]
+    outs = argv[1:] or [C.DEFAULT_OUT]
     cols = [rows_for(o) for o in outs]
     print("| the paper says | " + " | ".join(t for _, t in cols) + " |")
     print("| --- | " + " | ".join("---" for _ in cols) + " |")

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Are the errors of window averages right? Compares the seed-to-seed scatter of window means
-(common.window_mean) of one scene's seeds with the rms of the single-run errors (1 is right) and
+(shaker_io.stats.window_mean) of one scene's seeds with the rms of the single-run errors (1 is right) and
 prints a markdown table (the calibration of docs/validation.md §3.2).
 Usage: window_check.py DIR   (every DIR/*.h5 a seed of the same scene, at least 3), e.g. after
   for s in $(seq 16); do build/shaker run scenes/default.toml -o DIR/s$s.h5 --set scene.seed=$s; done"""

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Table and figure of the friction scan (friction_scan.sh): for each mu, the share of grains above
+"""Table and figure of the friction scan (the workflow's reference target, studies/Snakefile): for each mu, the share of grains above
 35 sigma, nu and the mean free path at 40 sigma, the ratio of rotational to translational kinetic
 energy, and gamma4 at 40 and 60 sigma, beside the paper's numbers for mu = 0.5.
 Usage: friction_scan.py OUTDIR -> OUTDIR/friction_scan.md, OUTDIR/friction_scan.png
@@ -52,7 +52,7 @@ def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "out", "friction")
     files = sorted(glob.glob(os.path.join(out, "mu_*_seed*.h5")))
     if not files:
-        print(f"friction_scan.py: no mu_*_seed*.h5 in {out} (run friction_scan.sh)", file=sys.stderr)
+        print(f"friction_scan.py: no mu_*_seed*.h5 in {out} (snakemake -s studies/Snakefile -c2 reference)", file=sys.stderr)
         sys.exit(2)
     by_mu = {}
     for f in files:

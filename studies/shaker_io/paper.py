@@ -2,8 +2,8 @@
 statistics and the figure preamble are re-exported from shaker_io.stats and shaker_io.figures, so
 a script needs only `from shaker_io import paper as C`.
 
-Every plot script is called as  plot_LABEL.py [OUTDIR [FIGDIR]]  (defaults: studies/paper/out,
-studies/paper/figures) and reads OUTDIR/CASE.h5 as written by `shaker run` (docs/output.md).
+Every plot script is called as  plot_LABEL.py [OUTDIR [FIGDIR]]  (defaults: studies/out/paper_w50,
+OUTDIR/figures: the workflow's paper target) and reads OUTDIR/CASE.h5 as written by `shaker run` (docs/output.md).
 A missing result file or missing data is an error: exit status 2 and a message naming it."""
 import os
 import tomllib
@@ -17,6 +17,7 @@ from shaker_io.stats import *  # noqa: F401,F403
 from shaker_io.stats import fail, steady_height
 
 warnings.filterwarnings("ignore", category=RuntimeWarning)  # NaN in empty slabs is expected
+DEFAULT_OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "out", "paper_w50")  # the workflow's
 HERE = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "paper")  # studies/paper
 # Phase ft = 0 at the plate's mean position moving up.
 PAPER_FT_M02 = 0.8          # the paper's ft = -0.2
@@ -37,8 +38,8 @@ V_SWEEP = [("e0.90_mu0.5_V0.35", 0.35), ("e0.90_mu0.5_V0.45", 0.45), ("e0.90_mu0
 
 
 def dirs(argv):
-    out = argv[1] if len(argv) > 1 else os.path.join(HERE, "out")
-    fig = argv[2] if len(argv) > 2 else os.path.join(HERE, "figures")
+    out = argv[1] if len(argv) > 1 else DEFAULT_OUT
+    fig = argv[2] if len(argv) > 2 else os.path.join(out, "figures")
     os.makedirs(fig, exist_ok=True)
     return out, fig
 

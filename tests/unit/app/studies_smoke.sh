@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Smoke test of studies/paper: every case for a few cycles, every figure script, the table and the
-# size-effect comparison, end to end on real (short) runs; and studies/hybrid_vs_md likewise. Checks
+# Smoke test of studies/paper through the workflow (studies/Snakefile, target paper): every case for
+# a few cycles, every figure script, the table and the size-effect comparison, end to end on real
+# (short) runs; and the hybrid_map target (studies/hybrid_vs_md) likewise. The scripts import the
+# studies' package (studies/shaker_io) with studies/ on PYTHONPATH. Checks
 # that each figure is written, that the table has a row per statement and its numbers match a
 # direct computation, that two seeds differ by what their error bars say, that a run compared
 # with itself shows no difference, and that a missing result is an exit-2 error naming the file.
@@ -9,14 +11,19 @@ set -uo pipefail
 py=/usr/bin/python3
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+export PYTHONPATH="$SRC/studies" PYTHONDONTWRITEBYTECODE=1
+snake=(snakemake -s "$SRC/studies/Snakefile" -c2 --directory "$tmp")
 fails=0
 check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; fails=$((fails + 1)); fi; }
 
-SHAKER="$SHAKER" bash "$SRC/studies/paper/run.sh" --jobs 2 --out "$tmp/out" --figs "$tmp/figs" \
-  --set run.transient_cycles=2 --set run.sample_cycles=4 --set run.block_cycles=2 >"$tmp/run.log" 2>&1
-check "run.sh exits 0" "[ $? -eq 0 ]"
+"${snake[@]}" paper --config shaker="$SHAKER" out="$tmp/wf" docs="$tmp/docs" \
+  transient_cycles=2 sample_cycles=4 block_cycles=2 >"$tmp/run.log" 2>&1
+check "snakemake paper exits 0" "[ $? -eq 0 ]"
+ln -s "$tmp/wf/paper_w50" "$tmp/out"
+ln -s "$tmp/wf/paper_w50/figures" "$tmp/figs"
 n_scenes=$(ls "$SRC"/studies/paper/scenes/*.toml | wc -l)
 check "one result per scene ($n_scenes)" "[ \$(ls \"$tmp\"/out/*.h5 | grep -vc checkpoint) -eq $n_scenes ]"
+check "the workflow's table has 19 statements" "[ \$(grep -c '^| ' \"$tmp/out/table.md\") -eq 21 ]"
 for s in "$SRC"/studies/paper/plot_*.py; do
   label=$(basename "$s" .py); label=${label#plot_}
   check "figure $label.png written" "[ -s \"$tmp/figs/$label.png\" ]"
@@ -60,7 +67,7 @@ $py "$SRC/studies/paper/seed_check.py" "$tmp/out" "$tmp/out" >"$tmp/seed.md" 2>&
 check "seed_check.py against itself: rms 0 over every case" \
   "grep -q 'rms of the differences: 0.00 combined errors over $n_scenes cases' \"$tmp/seed.md\""
 # Two seeds of a small bed (20 batches of 2 cycles each), window averages of five fields over five
-# height windows (common.window_mean), differences in units of the combined errors: chi^2/dof
+# height windows (shaker_io.stats.window_mean), differences in units of the combined errors: chi^2/dof
 # near 1 if the error bars are right. Bound: the fields of one window move together, so count
 # the 25 terms as 5 independent ones; chi^2_5 / 5 lies in [0.04, 4.1] with probability 0.998.
 for seed in 1 2; do
@@ -69,9 +76,8 @@ for seed in 1 2; do
 done
 cat >"$tmp/seed_chi2.py" <<'PYEOF'
 import sys
-sys.path.insert(0, sys.argv[1])
-sys.dont_write_bytecode = True
-import numpy as np, common as C
+import numpy as np
+from shaker_io import paper as C
 a, b = C.load(sys.argv[2], 'seed1'), C.load(sys.argv[2], 'seed2')
 r = []
 for key in ('nu', 'T', 'Tx', 'Tz', 'gamma4'):
@@ -92,12 +98,12 @@ for d in dsmc_convergence dsmc_convergence_resolved; do
   $py "$SRC/docs/$d.py" "$SRC/docs/$d.csv" "$tmp/figs/$d.png" >/dev/null 2>"$tmp/$d.err"
   check "docs/$d.py writes its figure" "[ -s \"$tmp/figs/$d.png\" ]"
 done
-# studies/hybrid_vs_md on a few cycles of two seeds: every configuration runs and is analysed
-$py "$SRC/studies/hybrid_vs_md/compare.py" "$tmp/hyb" --shaker "$SHAKER" --scene "$SRC/scenes/default.toml" \
-  --seeds 2 --sample-cycles 2 --set run.transient_cycles=2 --set run.block_cycles=1 >"$tmp/hyb.log" 2>&1
-check "hybrid_vs_md/compare.py exits 0" "[ $? -eq 0 ]"
-check "hybrid_vs_md figure written" "[ -s \"$tmp/hyb/hybrid_vs_md.png\" ]"
-check "hybrid_vs_md t table: 7 configurations x 3 regions" "[ \$(grep -c 't = ' \"$tmp/hyb/hybrid_vs_md.md\") -eq 21 ]"
+# the hybrid_map target on a few cycles of two seeds: every configuration runs and is analysed
+"${snake[@]}" hybrid_map --config shaker="$SHAKER" out="$tmp/wf" docs="$tmp/docs" hybrid_seeds=2 \
+  hybrid_sample_cycles=2 transient_cycles=2 block_cycles=1 >"$tmp/hyb.log" 2>&1
+check "snakemake hybrid_map exits 0" "[ $? -eq 0 ]"
+check "hybrid_vs_md figure written" "[ -s \"$tmp/docs/figures/hybrid_vs_md.png\" ]"
+check "hybrid_vs_md t table: 7 configurations x 3 regions" "[ \$(grep -c 't = ' \"$tmp/docs/hybrid_vs_md_table.md\") -eq 21 ]"
 $py "$SRC/studies/paper/plot_FF.py" "$tmp/nowhere" "$tmp/figs" 2>"$tmp/missing.err"
 check "missing result: exit 2" "[ $? -eq 2 ]"
 check "missing result: message names the file" "grep -q 'nowhere/ref.h5' \"$tmp/missing.err\""
