@@ -27,7 +27,7 @@ base_manual=""
 # name|scene|options for both builds|options for the new build only
 cases=(
   "md|scenes/default.toml||"
-  "hybrid|scenes/default.toml|--set scene.mode=\"hybrid\" $base_manual|$([ -z "$base_manual" ] && echo "$manual")"
+  "hybrid|scenes/default.toml|--set scene.mode=\"hybrid\" $base_manual|$([ -z "$base_manual" ] && echo "$manual" || true)"
   "dsmc|tests/regression/tiny_dsmc.toml||"
   "cube|tests/regression/tiny_cube.toml||"
 )
