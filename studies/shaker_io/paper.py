@@ -9,12 +9,14 @@ import os
 import tomllib
 import warnings
 
+import h5py
 import numpy as np
 
 from shaker_io import load_result
 from shaker_io.figures import caption_note, plt, save  # noqa: F401
 from shaker_io.stats import *  # noqa: F401,F403
 from shaker_io.stats import fail, steady_height
+from shaker_io.ensemble import load as load_ensemble
 
 warnings.filterwarnings("ignore", category=RuntimeWarning)  # NaN in empty slabs is expected
 DEFAULT_OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "out", "paper_w50")  # the workflow's
@@ -60,6 +62,13 @@ def load(outdir, case):
     path = os.path.join(outdir, case + ".h5")
     if not os.path.exists(path):
         fail(f"missing result {path} (snakemake -s studies/Snakefile -c2 paper)")
+    # (an ensemble file, with the seeds' mean and seed-to-seed error, stands in for one run)
+    with h5py.File(path, "r") as h:
+        merged = "ensemble" in h
+    if merged:   # N seeds merged (shaker_io.ensemble): means, seed-to-seed errors as the errors
+        d = load_ensemble(path)
+        d.update(case=case, run={}, file=None)
+        return d
     f = load_result(path)
     d = f.group("/profiles")
     d["c_edges"] = f["/vdf/c_edges"]

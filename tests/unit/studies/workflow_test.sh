@@ -18,7 +18,7 @@ tiny=(shaker="$SHAKER" out="$tmp/out" docs="$tmp/docs" paper_width=8 seeds=2
       "paper_cases=[ref,e0.90_mu0.5_V0.55]" "paper_figures=[FF]"
       transient_cycles=2 sample_cycles=4 block_cycles=2)
 targets=("$tmp/out/paper_w8/figures/FF.png" "$tmp/out/paper_w8/e0.90_mu0.5_V0.55.h5"
-         "$tmp/out/reference/ensemble_w8.h5")
+         "$tmp/out/reference/ensemble_w8.h5" "$tmp/out/reference/ensemble_w8_figures/FF.png")
 runs=("$tmp/out/paper_w8/ref.h5" "$tmp/out/paper_w8/e0.90_mu0.5_V0.55.h5"
       "$tmp/out/reference/seeds_w8/s1.h5" "$tmp/out/reference/seeds_w8/s2.h5")
 
@@ -75,6 +75,7 @@ print("figure and ensemble ok")
 PYEOF
 check "FF.png drawn and the ensemble matches a direct computation" \
   "/usr/bin/python3 \"$tmp/check.py\" ${targets[0]} ${targets[2]} ${runs[2]} ${runs[3]}"
+check "FF.png drawn from the ensemble" "/usr/bin/python3 \"$tmp/check.py\" ${targets[3]} ${targets[2]} ${runs[2]} ${runs[3]}"
 
 # 3. The full workflow's dry run (default settings) makes every committed figure of docs/figures/.
 (cd "$tmp/wd" && "${snake[@]}" -n all --config shaker="$SHAKER" out="$tmp/full" >"$tmp/dry.log" 2>&1)
