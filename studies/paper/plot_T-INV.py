@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """Fig. T-INV: nu and T of the reference case at the five phases of Fig. FF superposed, showing
-the time-independent (steady) region; our steady height z_s (common.steady_height) is marked.
+the time-independent (steady) region; our steady height z_s (shaker_io.stats.steady_height) is marked.
 Bands: one standard error. Usage: plot_T-INV.py [OUTDIR [FIGDIR]] -> FIGDIR/T-INV.png"""
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the study folder
-import common as C  # noqa: E402
+from shaker_io import paper as C  # noqa: E402
 import numpy as np  # noqa: E402
 
 PHASES = [0.0, 0.2, 0.4, 0.6, 0.8]
