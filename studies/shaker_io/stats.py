@@ -69,6 +69,33 @@ def range_quantile(p, n):
     return float(studentized_range.ppf(p, n, 1e4))
 
 
+def _steady_slabs(d, idx, spread_limit, range_from_peak):
+    """(peak, top, ok) for the phases idx: the density peak's slab, the highest slab below which T
+    is measured to 25% (one s.e.) at every phase, and per slab whether the phase-to-phase spread
+    of nu and of T is below spread_limit of the mean or within noise_spread of the phases'
+    deviation errors (the layer's slow fluctuations move all phases alike and cancel there).
+    Slabs are tested from the peak up, or from the bottom with range_from_peak False."""
+    nu, T, T_err = d["nu"][idx], d["T"][idx], d["T_err"][idx]
+    good = np.all(np.isfinite(T_err) & (T_err < 0.25 * np.abs(T)), axis=0)
+    peak = int(np.nanargmax(np.nanmean(nu, axis=0)))
+    bad = np.where(~good[peak:])[0]
+    top = peak + (bad[0] - 1 if len(bad) else len(good) - 1 - peak)
+    errs = ((nu, phase_err(d, "nu")[idx]), (T, phase_err(d, "T")[idx]))
+    ok = np.zeros(len(d["z"]), bool)
+    for k in range(peak if range_from_peak else 0, top + 1):
+        g = True
+        for f, fe in errs:
+            col, err = f[:, k], fe[:, k]
+            if np.any(~np.isfinite(col)):
+                g = False
+                break
+            spread = col.max() - col.min()
+            if not (spread < spread_limit * abs(col.mean()) or spread < noise_spread(err)):
+                g = False
+        ok[k] = g
+    return peak, top, ok
+
+
 def steady_height(d, spread_limit=0.10, window=10):
     """The steady region (z_s, top). A slab is steady when, over the uniform phases, the
     phase-to-phase spread (max - min) of nu and of T is below spread_limit of the mean or within
@@ -78,23 +105,8 @@ def steady_height(d, spread_limit=0.10, window=10):
     height; an isolated noisy slab high up, where few grains are, does not move z_s, which with
     analyze.py's "every slab up to the top" rule it does at full width)."""
     idx = uniform_phases(d)
-    z, nu, T = d["z"], d["nu"][idx], d["T"][idx]
-    good = np.all(np.isfinite(d["T_err"][idx]) & (d["T_err"][idx] < 0.25 * np.abs(T)), axis=0)
-    peak = int(np.nanargmax(np.nanmean(nu, axis=0)))
-    bad = np.where(~good[peak:])[0]
-    top = peak + (bad[0] - 1 if len(bad) else len(good) - 1 - peak)
-    ok = np.zeros(len(z), bool)
-    for k in range(peak, top + 1):
-        g = True
-        for f, fe in ((nu, phase_err(d, "nu")[idx]), (T, phase_err(d, "T")[idx])):
-            col, err = f[:, k], fe[:, k]
-            if np.any(~np.isfinite(col)):
-                g = False
-                break
-            spread = col.max() - col.min()
-            if not (spread < spread_limit * abs(col.mean()) or spread < noise_spread(err)):
-                g = False
-        ok[k] = g
+    z = d["z"]
+    peak, top, ok = _steady_slabs(d, idx, spread_limit, range_from_peak=True)
     w = min(window, top - peak + 1)
     for k in range(peak, top - w + 2):
         if ok[k:k + w].all():
@@ -159,25 +171,7 @@ def steady_height_from_top(d, spread_limit=0.10):
     every slab from k_s up to the top of the measured range (as in steady_height) is steady by the
     same test over all sampled phases. Stricter than steady_height: one noisy slab high up moves
     it (docs/reference_case.md states its numbers with this rule)."""
-    z, nu, T = d["z"], d["nu"], d["T"]
-    good = np.all(np.isfinite(d["T_err"]) & (d["T_err"] < 0.25 * np.abs(T)), axis=0)
-    peak = int(np.nanargmax(np.nanmean(nu, axis=0)))
-    bad_above = np.where(~good[peak:])[0]
-    top = peak + (bad_above[0] - 1 if len(bad_above) else len(good) - 1 - peak)
-    ok = np.zeros(len(z), bool)
-    for k in range(top + 1):
-        g = True
-        # Phases are compared with the errors of their deviations from the phase average (the
-        # layer's slow fluctuations move all phases alike and cancel there).
-        for f, fe in ((nu, phase_err(d, "nu")), (T, phase_err(d, "T"))):
-            col, err = f[:, k], fe[:, k]
-            if np.any(~np.isfinite(col)):
-                g = False
-                break
-            spread = col.max() - col.min()
-            if not (spread < spread_limit * abs(col.mean()) or spread < noise_spread(err)):
-                g = False
-        ok[k] = g
+    _, top, ok = _steady_slabs(d, slice(None), spread_limit, range_from_peak=False)
     ks = top
     while ks > 0 and ok[ks - 1]:
         ks -= 1
