@@ -527,7 +527,7 @@ void ProfileSampler::merge(const ProfileSampler& other) {
     merge(copy);
     return;
   }
-  if (!same_grid(grid_, other.grid_))
+  if (!same_grid(grid_, other.grid_) || grid_.vdf != other.grid_.vdf)
     throw std::invalid_argument("ProfileSampler::merge: the samplers have different grids");
   for (const auto& [label, ob] : other.blocks_) {
     Block& b = block(label);

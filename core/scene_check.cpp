@@ -138,6 +138,23 @@ void check_hybrid(const Scene& s, Checker& c) {
             "longer than the transient (given " + std::to_string(b.pilot_cycles) + " with run.transient_cycles " +
                 std::to_string(s.run.transient_cycles) +
                 ", allowed value <= transient_cycles: the sampled cycles run the hybrid)");
+    // The pilot counts whole exchange intervals that start in its second half and places the band
+    // at the first exchange at or after its end: at least one such interval must end by then,
+    // and the placement must fall within the transient.
+    const auto P = static_cast<double>(b.pilot_cycles), dt = b.exchange_interval;
+    const double counted = P - static_cast<double>(b.pilot_cycles / 2);
+    const double per_pilot = P / dt;
+    const bool on_grid = std::abs(per_pilot - std::round(per_pilot)) <= 1e-9 * per_pilot;
+    if (2.0 * dt > counted)
+      c.add({"hybrid.exchange_interval", "hybrid.pilot_cycles"},
+            "too long for the pilot (given " + fmt(dt) + " with pilot_cycles " + std::to_string(b.pilot_cycles) +
+                ", allowed value <= " + fmt(counted / 2.0) +
+                ": half the pilot's counted cycles, so that it measures at least one interval)");
+    else if (!on_grid && P + dt > static_cast<double>(s.run.transient_cycles))
+      c.add({"hybrid.exchange_interval", "hybrid.pilot_cycles", "run.transient_cycles"},
+            "places the band after the transient (given " + fmt(dt) + " with pilot_cycles " +
+                std::to_string(b.pilot_cycles) + " and run.transient_cycles " + std::to_string(s.run.transient_cycles) +
+                ", allowed a value that divides pilot_cycles, or pilot_cycles + value <= transient_cycles)");
     if (s.plate.amplitude + 1.0 + b.band_width > s.box.height - 1.0)
       c.add({"hybrid.band_width", "plate.amplitude", "box.height"},
             "no room for the band between the plate and the lid (given " + fmt(b.band_width) + " with plate.amplitude " +

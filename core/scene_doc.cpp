@@ -85,7 +85,9 @@ modes. In dsmc and hybrid modes: `dsmc.weight` = 1, `dsmc.cell_height` at most t
 (bed) or side (cube), `dsmc.cell_width` ≤ `box.width`. In hybrid mode: geometry vibrated_bed; with
 `band = "manual"`, `plate.amplitude` + 1 ≤ `band_bottom` < `band_top` ≤ `box.height` − 1; with
 `band = "auto"`, `band_bottom` and `band_top` left at their defaults, `pilot_cycles` ≤
-`run.transient_cycles` and `plate.amplitude` + 2 + `band_width` ≤ `box.height`. In hydro mode: geometry
+`run.transient_cycles`, `plate.amplitude` + 2 + `band_width` ≤ `box.height`, `exchange_interval`
+at most half the pilot's counted (second-half) cycles, and, unless it divides `pilot_cycles`,
+`pilot_cycles` + `exchange_interval` ≤ `run.transient_cycles`. In hydro mode: geometry
 vibrated_bed; `z_bottom` < `box.height`, `z_bottom` < `z_top` ≤ `box.height`; either an existing
 `boundary_file` (and `boundary_temperature` = `mass_above` = 0) or both values > 0, with
 `mass_above` at most `grains.count / box.width²` and at most what fits between z_bottom and z_top at

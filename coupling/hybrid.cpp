@@ -104,7 +104,7 @@ BandPlacement place_band(const AutoBand& a, const std::vector<double>& collision
   const double first = a.slab * std::ceil(a.lowest / a.slab - 1e-9);
   const double last = a.highest - a.width;
   BandPlacement out{last, a.highest, false};
-  if (first > last) return out;
+  if (first > last || snapshots <= 0) return out;  // nothing measured: no height is known to be dilute
   const auto steps = static_cast<std::int64_t>(std::floor((last - first) / a.slab + 1e-9));
   for (std::int64_t i = steps; i >= 0; --i) {
     const double b = first + static_cast<double>(i) * a.slab;
@@ -122,6 +122,7 @@ HybridState split_initial(const HybridParams& p, const md::MDState& all) {
   s.band_top = band_top;
   if (pilot) {
     s.pilot.done = false;
+    s.pilot.found = false;  // until the pilot places the band
     s.pilot.collisions.assign(pilot_slabs(p.auto_band), 0.0);
     s.pilot.occupancy.assign(pilot_slabs(p.auto_band), 0.0);
   }

@@ -50,8 +50,8 @@ struct BandPlacement {
 // The band's bottom is the lowest height b >= lowest such that the collisions per grain per cycle
 // pooled over [b, b + width) (2 x collisions / (mean grains x cycles)), and over every such
 // window above it up to highest, are below threshold; a window without grains counts as dilute.
-// When no height qualifies the band goes to the top (found = false), so the run stays pure MD but
-// for the grains that reach it. Slab k covers [k slab, (k+1) slab).
+// When no height qualifies, or nothing was counted, the band goes to the top (found = false), so
+// the run stays pure MD but for the grains that reach it. Slab k covers [k slab, (k+1) slab).
 BandPlacement place_band(const AutoBand& a, const std::vector<double>& collisions,
                          const std::vector<double>& occupancy, std::int64_t snapshots, double cycles);
 

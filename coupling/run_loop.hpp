@@ -108,6 +108,7 @@ class Run {
 
   int execute() {
     const auto t0 = std::chrono::steady_clock::now();
+    if constexpr (kHybrid) pilot_reported_ = sim_->pilot().done;  // a resumed run said it already
     const std::string cp_path = checkpoint_path_for(opt_.output);
     const double total = bed_ ? static_cast<double>(scene_.run.transient_cycles + scene_.run.sample_cycles)
                               : scene_.run.duration;

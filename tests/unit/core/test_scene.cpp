@@ -215,6 +215,17 @@ TEST(Scene, HybridBandRules) {
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(first(d).key, "hybrid.band_width");
   EXPECT_TRUE(errors_of(kBase, {hyb, {"hybrid.band_width", "95"}}).empty());
+  // The pilot must count at least one exchange interval (pilot 2 cycles: its last one counts)
+  // and place the band within the transient.
+  d = errors_of(kBase, {hyb, {"run.transient_cycles", "50"}, {"hybrid.pilot_cycles", "2"}, {"hybrid.exchange_interval", "0.6"}});
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(first(d).key, "hybrid.exchange_interval");
+  EXPECT_NE(first(d).what.find("too long for the pilot"), std::string::npos) << first(d).what;
+  EXPECT_TRUE(errors_of(kBase, {hyb, {"run.transient_cycles", "50"}, {"hybrid.pilot_cycles", "2"}, {"hybrid.exchange_interval", "0.5"}}).empty());
+  d = errors_of(kBase, {hyb, {"run.transient_cycles", "10"}, {"hybrid.pilot_cycles", "10"}, {"hybrid.exchange_interval", "0.3"}});
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NE(first(d).what.find("places the band after the transient"), std::string::npos) << first(d).what;
+  EXPECT_TRUE(errors_of(kBase, {hyb, {"run.transient_cycles", "10"}, {"hybrid.pilot_cycles", "10"}, {"hybrid.exchange_interval", "0.25"}}).empty());
   d = errors_of(kBase, {hyb, {"scene.geometry", "\"periodic_cube\""}, {"run.duration", "1"}});
   EXPECT_TRUE(std::any_of(d.begin(), d.end(), [](const Diagnostic& x) {
     return x.key == "scene.geometry" && x.what.find("allowed \"vibrated_bed\"") != std::string::npos;

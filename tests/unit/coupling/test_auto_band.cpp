@@ -100,6 +100,10 @@ TEST(PlaceBand, NowhereDiluteGoesToTheTopAndEmptyWindowsAreDilute) {
   EXPECT_TRUE(got.found);
   // b = 29 pools the one slab with grains, rate 1 >= 0.25; from b = 30 up there are no grains.
   EXPECT_DOUBLE_EQ(got.bottom, 30.0);
+  // Nothing counted (a pilot shorter than an exchange interval): nothing is known to be dilute.
+  got = hybrid::place_band(a, layer.collisions, layer.occupancy, 0, 0.0);
+  EXPECT_FALSE(got.found);
+  EXPECT_DOUBLE_EQ(got.top, a.highest);
   // A dilute column everywhere: the lowest band allowed.
   const Profile thin(std::vector<double>(200, 0.01), 5.0);
   got = hybrid::place_band(a, thin.collisions, thin.occupancy, thin.snapshots, thin.cycles);
