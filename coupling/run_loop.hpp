@@ -127,6 +127,13 @@ class Run {
     };
     keep_stop_state();
     std::int64_t stops_done = 0;
+    // Back to the last stop: its state, its collision counts; next_stop still names the stop
+    // the interrupted advance was heading for.
+    const auto checkpoint_last_stop = [&] {
+      record_.ncoll_counts = ncoll_at_stop_;
+      record_.wall_seconds = wall();
+      checkpoint(cp_path, stop_state());
+    };
     for (auto i = record_.next_stop; i < static_cast<std::int64_t>(schedule_.size()); ++i) {
       const Stop& st = schedule_[static_cast<std::size_t>(i)];
       sampling_ = bed_ && st.cycle >= scene_.run.transient_cycles;  // collisions counted from here on
@@ -134,10 +141,7 @@ class Run {
       try {
         sim_->advance_to(st.time);
       } catch (const Interrupted&) {
-        // Back to the last stop: its state, its collision counts; next_stop still names stop i.
-        record_.ncoll_counts = ncoll_at_stop_;
-        record_.wall_seconds = wall();
-        checkpoint(cp_path, stop_state());
+        checkpoint_last_stop();
         std::fprintf(stderr,
                      "\ninterrupted between stops: checkpoint of the last stop written to %s; continue with: "
                      "shaker resume %s\n",
@@ -146,9 +150,7 @@ class Run {
       } catch (const Stalled& e) {
         // As for an interrupt, the last stop is checkpointed: the state before the stall, kept for
         // inspection (a resume continues the same scene, so it would meet the same stall).
-        record_.ncoll_counts = ncoll_at_stop_;
-        record_.wall_seconds = wall();
-        checkpoint(cp_path, stop_state());
+        checkpoint_last_stop();
         std::fprintf(stderr,
                      "\nerror: %s\nthe run cannot progress: the state of the last stop (t = %.17g) is written to %s "
                      "(a resume of it meets the same stall; a run with changed settings starts afresh)\n",
