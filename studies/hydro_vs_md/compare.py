@@ -18,6 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from shaker_io import shaker_output  # noqa: E402
+from shaker_io.stats import time_avg  # noqa: E402
 
 CLOSURES = ("garzo_dufty", "jenkins_richman")
 LABEL = {"garzo_dufty": "Garzó–Dufty (Enskog, μ_D)", "jenkins_richman": "Jenkins–Richman / Lun"}
@@ -25,20 +26,20 @@ HEIGHT_BANDS = [35, 45, 60, 80, 100, 140, 200, 300]
 KN_BANDS = [0.0, 0.3, 1.0, 3.0, 10.0, 30.0, np.inf]
 
 
-# Time average = mean over the sampled phases; its standard error = sqrt(mean(err^2)/np) (phases
-# of the same cycles are correlated, so this is a lower bound).
+# Time average = mean over the sampled phases, with shaker_io.stats.time_avg's error (the phases
+# of one cycle are correlated: the mean of the phases' errors).
 def load_md(path):
     f = shaker_output.load(path)
     p = {k: f["/profiles/" + k] for k in ("z", "nu", "T", "Tx", "Tz", "nu_err", "T_err")}
     scene = tomllib.loads(f.attrs["/scene"]["toml"])
     run = dict(f.attrs["/run"])
-    np_ = p["nu"].shape[0]
-    d = {"z": p["z"], "scene": scene, "run": run, "phases": np_}
+    every = range(p["nu"].shape[0])
+    d = {"z": p["z"], "scene": scene, "run": run, "phases": len(every)}
     for k in ("nu", "T", "Tx", "Tz"):
         d[k] = np.mean(p[k], axis=0)
         d[k + "_all_finite"] = np.all(np.isfinite(p[k]), axis=0)
     for k in ("nu", "T"):
-        d[k + "_err"] = np.sqrt(np.mean(p[k + "_err"] ** 2, axis=0) / np_)
+        d[k + "_err"] = time_avg(p, k, every)[1]
     return d
 
 

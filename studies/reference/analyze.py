@@ -15,7 +15,7 @@ import numpy as np  # noqa: E402
 sys.dont_write_bytecode = True  # no __pycache__ in the study folders
 from shaker_io import load_result  # noqa: E402
 from shaker_io.stats import steady_height_from_top as steady_height  # noqa: E402,F401
-from shaker_io.stats import window_mean  # noqa: E402
+from shaker_io.stats import time_avg, window_mean  # noqa: E402
 
 
 def load(path):
@@ -45,9 +45,11 @@ def main(argv):
     # share above z_s: sum of time-averaged nu above z_s over the sum over all bins
     share = np.nansum(nu_m[ks:]) / np.nansum(nu_m)
     sl = slice(ks, top + 1)
-    tx, tz = np.nanmean(d["Tx"], axis=0), np.nanmean(d["Tz"], axis=0)
-    txe = np.sqrt(np.nanmean(d["Tx_err"] ** 2, axis=0) / d["Tx"].shape[0])
-    tze = np.sqrt(np.nanmean(d["Tz_err"] ** 2, axis=0) / d["Tz"].shape[0])
+    # phase averages over every sampled phase and their errors: shaker_io.stats.time_avg (the
+    # phases of one cycle are correlated, so the error is the mean of the phases' errors)
+    every = range(len(d["phase"]))
+    tx, txe = time_avg(d, "Tx", every)
+    tz, tze = time_avg(d, "Tz", every)
     # T_z > T_x: fraction of steady-region bins where the phase-averaged T_z exceeds T_x by more
     # than 2 standard errors
     tz_gt = np.mean((tz[sl] - tx[sl]) > 2 * np.hypot(txe[sl], tze[sl]))
@@ -57,8 +59,9 @@ def main(argv):
     z_nc1 = z[above1.max() + 1] - 0.5 * (z[1] - z[0]) if len(above1) else z[0]
     k35 = np.searchsorted(z, 35.0)
     ncoll_35 = np.nanmax(nc[k35: top + 1])
-    g4 = np.nanmean(d["gamma4"], axis=0)[sl]  # for the bins' spread
-    fin4 = np.isfinite(g4) & np.isfinite(np.nanmean(d["gamma4_err"][:, sl] ** 2, axis=0))
+    g4all, g4eall = time_avg(d, "gamma4", every)
+    g4 = g4all[sl]  # for the bins' spread
+    fin4 = np.isfinite(g4) & np.isfinite(g4eall[sl])
     # gamma3, gamma4: averages over the steady-region bins and the sampled phases, with the
     # jackknife error of that average (window_mean: batch by batch on /profiles/jackknife, so bins
     # that share grains and the phases of one cycle are not counted as independent); for gamma3
@@ -70,7 +73,6 @@ def main(argv):
     w = 1 / g3eall[fin] ** 2
     g3m, g3me = np.sum(w * g3all[fin]) / np.sum(w), 1 / np.sqrt(np.sum(w))
     z_lo, z_hi = z[ks] - 0.5 * (z[1] - z[0]), z[top] + 0.5 * (z[1] - z[0])
-    every = range(len(d["phase"]))
     g3j, g3je = window_mean(d, "gamma3", z_lo, z_hi, every)
     g4m, g4me = window_mean(d, "gamma4", z_lo, z_hi, every)
     run = d["run"]
@@ -107,7 +109,7 @@ def main(argv):
         axes[1].fill_betweenx(z, d["T"][i] - d["T_err"][i], d["T"][i] + d["T_err"][i], color=l.get_color(), alpha=0.3)
     axes[1].plot(tx, z, "k--", lw=1, label="T_x (phase avg)")
     axes[1].plot(tz, z, "k-", lw=1, label="T_z (phase avg)")
-    axes[2].errorbar(np.nanmean(d["gamma4"], axis=0), z, xerr=np.sqrt(np.nanmean(d["gamma4_err"] ** 2, axis=0) / len(d["phase"])), fmt=".", ms=3, label="γ4")
+    axes[2].errorbar(g4all, z, xerr=g4eall, fmt=".", ms=3, label="γ4")
     axes[2].plot(d["ncoll"], z, label="N_coll")
     for a in axes:
         a.axhline(zs, color="gray", lw=0.8)

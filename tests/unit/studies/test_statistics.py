@@ -47,6 +47,21 @@ def with_jackknife(d, field, batch_values):
     return d
 
 
+# ------------------------------------------------------------------------------ time_avg
+
+def test_time_avg_error_is_the_mean_of_the_phases_errors():
+    # The phases of one cycle are correlated: a slab's phase average carries the mean of its
+    # phases' errors (the fully correlated bound), not sqrt(mean(err^2) / n). Exact arithmetic:
+    # errors 1..10 over the 10 phases give 5.5 (the independent rule would give 1.96).
+    d = profiles(nz=4)
+    d["T_err"] = np.tile(np.arange(1.0, 11.0)[:, None], (1, 4))
+    m, e = S.time_avg(d, "T")
+    assert np.all(m == 1.0)
+    assert e == pytest.approx(np.full(4, 5.5), rel=1e-14)
+    m, e = S.time_avg(d, "T", [0, 2])   # the given phases only
+    assert e == pytest.approx(np.full(4, 2.0), rel=1e-14)
+
+
 # ------------------------------------------------------------------------------ window_mean
 
 def test_window_mean_of_independent_batches_is_their_standard_error():
