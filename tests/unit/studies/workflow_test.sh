@@ -29,8 +29,10 @@ mkdir -p "$tmp/wd"
 (cd "$tmp/wd" && exec "${snake[@]}" -c1 "${targets[@]}" --config "${tiny[@]}" >"$tmp/first.log" 2>&1) &
 pid=$!
 for _ in $(seq 600); do   # bounded poll (at most 600 x 0.1 s) for the first finished run
+  # Snakemake's own word that a job is done (its bookkeeping is written by then): a result file
+  # alone can appear before Snakemake has recorded the job, and a kill then makes it redo it.
   done_runs=$(ls "${runs[@]}" 2>/dev/null | wc -l)
-  [ "$done_runs" -ge 1 ] && break
+  [ "$done_runs" -ge 1 ] && grep -qE '^[0-9]+ of [0-9]+ steps' "$tmp/first.log" 2>/dev/null && break
   kill -0 $pid 2>/dev/null || break
   sleep 0.1
 done
