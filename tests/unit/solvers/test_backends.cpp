@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "column_case.hpp"
 #include "require_backend.hpp"
 #include "solvers/steady_model.hpp"
 #include "solvers/steady_solve.hpp"
@@ -121,12 +122,7 @@ TEST(Backends, AgreeOnEveryTestProblem) {
 
 TEST(Backends, AgreeWithTheTopAtTheLid) {
   SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol, BackendKind::snes);
-  ModelParams p;
-  p.closure.restitution = 0.75;
-  p.mass = 0.67;
-  p.bottom_temperature = 30.0;
-  p.z_bottom = 35.0;
-  p.points = 200;
+  ModelParams p = test::gas_column(0.75, 200);
   const LidSolution a = solve_to_lid(p, 300.0, settings(BackendKind::kinsol));
   const LidSolution b = solve_to_lid(p, 300.0, settings(BackendKind::snes));
   EXPECT_TRUE(a.at_lid && b.at_lid);
@@ -256,12 +252,7 @@ TEST(Strategy, EveryStageReportsItsLimit) {
 
 TEST(Strategy, LidSearchFailuresAndTheOpenTop) {
   SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
-  ModelParams p;
-  p.closure.restitution = 0.75;
-  p.mass = 0.67;
-  p.bottom_temperature = 30.0;
-  p.z_bottom = 35.0;
-  p.points = 200;
+  ModelParams p = test::gas_column(0.75, 200);
   const StrategySettings ok = settings(BackendKind::kinsol);
   EXPECT_THROW(solve_to_lid(p, 35.0, ok), std::invalid_argument);  // top not above the bottom
   // An inner failure names the lid search it happened in.

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "column_case.hpp"
 #include "solvers/closures.hpp"
 #include "require_backend.hpp"
 #include "solvers/steady_model.hpp"
@@ -215,11 +216,7 @@ TEST(SteadyModel, EnergyBalanceHoldsExactly) {
 // nodes already stalled above 1e-10).
 TEST(SteadyModel, DefaultToleranceIsReachableOnAnyGrid) {
   SHAKER_REQUIRE_BACKENDS(BackendKind::kinsol);
-  ModelParams p;
-  p.closure.restitution = 0.6;
-  p.mass = 0.67;
-  p.bottom_temperature = 30.0;
-  p.z_bottom = 35.0;
+  ModelParams p = test::gas_column(0.6, 400);  // points set per grid below
   StrategySettings s;  // defaults: kinsol, tolerance 1e-12
   for (int n : {8, 400, 5000}) {
     p.points = n;
@@ -238,12 +235,7 @@ TEST(SteadyModel, DefaultToleranceIsReachableOnAnyGrid) {
 // z_top and call it converged: the result at the lid must meet its target, within the 1e-3
 // relative height error solve_to_lid promises (the iteration aims ten times closer).
 TEST(SteadyModel, LooseToleranceStillPlacesTheTopAtTheLid) {
-  ModelParams p;
-  p.closure.restitution = 0.6;
-  p.mass = 0.67;
-  p.bottom_temperature = 30.0;
-  p.z_bottom = 35.0;
-  p.points = 600;
+  ModelParams p = test::gas_column(0.6, 600);
   StrategySettings s;
   s.newton.tolerance = 5e-3;  // 2 N^2 tol = 3600: any column height would have been accepted
   const LidSolution sol = solve_to_lid(p, 100.0, s);
